@@ -1,0 +1,1 @@
+//! Coverage diameters and caging with disc robots (Vongmasa & Sudsang).

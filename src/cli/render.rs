@@ -1,0 +1,15 @@
+//! `tabletop render` (being built).
+
+use super::{CliError, Globals, Outcome};
+use clap::Args;
+
+/// Arguments.
+#[derive(Debug, Args)]
+pub struct RenderArgs {
+    /// Files.
+    files: Vec<std::path::PathBuf>,
+}
+
+pub fn run(_a: &RenderArgs, _g: &Globals) -> Result<Outcome, CliError> {
+    Err(CliError::Internal("not built yet".into()))
+}

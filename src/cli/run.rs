@@ -1,0 +1,15 @@
+//! `tabletop run` (being built).
+
+use super::{CliError, Globals, Outcome};
+use clap::Args;
+
+/// Arguments.
+#[derive(Debug, Args)]
+pub struct RunArgs {
+    /// Files.
+    files: Vec<std::path::PathBuf>,
+}
+
+pub fn run(_a: &RunArgs, _g: &Globals) -> Result<Outcome, CliError> {
+    Err(CliError::Internal("not built yet".into()))
+}

@@ -1,0 +1,15 @@
+//! `tabletop sense points` (being built: see the module's issue).
+
+use super::{CliError, Globals, Outcome, PartArgs};
+use clap::Args;
+
+/// Arguments.
+#[derive(Debug, Args)]
+pub struct SensePointsArgs {
+    #[command(flatten)]
+    part: PartArgs,
+}
+
+pub fn run(_a: &SensePointsArgs, _g: &Globals) -> Result<Outcome, CliError> {
+    Err(CliError::Internal("not built yet".into()))
+}
