@@ -1,8 +1,10 @@
 //! Pure 2D geometry in f64: polygon types and their validation, poses, hulls, supporting lines and
 //! tangents, distances, random polygon generators. No I/O, no Rapier types.
 
+pub mod arrangement;
 mod distance;
 mod hull;
+pub mod inscribed_circle;
 mod polygon;
 mod polygon_convex;
 mod pose;

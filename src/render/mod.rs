@@ -1,1 +1,6 @@
-//! (being built)
+//! SVG pictures of worlds, runs and results. Each area draws its figures in its own file on top
+//! of the small [`Svg`] builder.
+
+mod svg;
+
+pub use svg::{Style, Svg};

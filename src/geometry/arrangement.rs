@@ -1,0 +1,1 @@
+//! Arrangements of polygons: the planar subdivision and each face's containing set.

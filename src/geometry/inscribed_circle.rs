@@ -1,0 +1,1 @@
+//! Largest inscribed circles of polygonal regions.
