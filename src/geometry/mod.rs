@@ -2,6 +2,7 @@
 //! tangents, distances, random polygon generators. No I/O, no Rapier types.
 
 pub mod arrangement;
+mod decompose;
 mod distance;
 mod hull;
 pub mod inscribed_circle;
@@ -11,6 +12,7 @@ mod pose;
 pub mod predicates;
 pub mod random;
 
+pub use decompose::{convex_decomposition, triangulate};
 pub use distance::{point_segment_distance, project_on_segment};
 pub use hull::convex_hull;
 pub use polygon::{Containment, Polygon, PolygonError, PolygonWarning};

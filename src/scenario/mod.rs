@@ -1,6 +1,23 @@
-//! World and scenario files: serde types, loading and validation with precise errors, the
-//! timeline runner and expectations.
+//! World and scenario files: serde types, loading and validation with precise errors (file,
+//! line, column, key), the timeline runner and expectations.
 
+mod draw;
+mod run;
+mod scenario;
+mod source;
+mod values;
 mod world;
 
-pub use world::{load_world, PartDef, World, WorldError};
+pub use run::{
+    angle_error, build_world, log_path, polygon_segment_distance, run_scenario, RunError,
+    RunOptions, RunReport,
+};
+pub use scenario::{
+    load_scenario, scenario_from_source, Action, Expectation, Placement, PoseSpec, Scenario,
+};
+pub use source::{FileError, Source};
+pub use values::{Angle, PoseValue};
+pub use world::{
+    load_world, world_from_source, Combine, ConeSensorDef, ConveyorDef, DetectorDef, FenceDef,
+    PartDef, ProbeDef, PusherDef, RobotsDef, TableDef, World,
+};

@@ -1,0 +1,543 @@
+//! The timeline runner: builds the Rapier world, runs the actions in order, checks the
+//! expectations, and writes one MCAP log.
+
+use super::draw::{body_entity, colours, static_entities};
+use super::{Action, Expectation, PoseSpec, Scenario};
+use crate::geometry::{point_segment_distance, Point, Pose};
+use crate::log::{self, Level, LogError, LogWriter};
+use crate::sim::{SimError, SimFault, SimWorld};
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use serde_json::json;
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, Ordering};
+
+/// How to run.
+#[derive(Clone, Debug)]
+pub struct RunOptions {
+    /// Folder for `<scenario>.mcap` (default `logs`).
+    pub log_dir: PathBuf,
+}
+
+impl Default for RunOptions {
+    fn default() -> Self {
+        RunOptions {
+            log_dir: PathBuf::from("logs"),
+        }
+    }
+}
+
+/// What a run found.
+#[derive(Clone, Debug)]
+pub struct RunReport {
+    /// Scenario name.
+    pub name: String,
+    /// Every expectation held and no fault occurred.
+    pub passed: bool,
+    /// The finished log.
+    pub log: PathBuf,
+    /// Each expectation's outcome, in file order (then implicit ones: settling, faults).
+    pub expectations: Vec<log::Expectation>,
+    /// The fault that stopped the run, if any.
+    pub fault: Option<String>,
+    /// Whether the run was interrupted (SIGINT).
+    pub interrupted: bool,
+    /// Simulated time at the end (s).
+    pub sim_time: f64,
+    /// Steps taken.
+    pub steps: u64,
+    /// Final pose of every part, by instance name.
+    pub final_poses: Vec<(String, Pose)>,
+}
+
+/// Why a run could not start or its log could not be written.
+#[derive(Debug, thiserror::Error)]
+pub enum RunError {
+    /// The scenario is inconsistent with its world (an overlapping placement, a bad timestep);
+    /// nothing was written.
+    #[error("{path}:{line}: {message}")]
+    Input {
+        /// The scenario file.
+        path: PathBuf,
+        /// Line of the offending entry (0 if none).
+        line: usize,
+        /// What is wrong.
+        message: String,
+    },
+    /// Writing the log failed.
+    #[error(transparent)]
+    Log(#[from] LogError),
+}
+
+struct Runner<'a> {
+    sc: &'a Scenario,
+    sim: SimWorld,
+    log: LogWriter,
+    settled: Vec<Option<bool>>,
+    implicit: Vec<log::Expectation>,
+    interrupt: Option<&'a AtomicBool>,
+    max_steps: u64,
+}
+
+enum Stop {
+    Fault(String),
+    Interrupted,
+    Log(LogError),
+}
+
+impl From<LogError> for Stop {
+    fn from(e: LogError) -> Self {
+        Stop::Log(e)
+    }
+}
+
+/// Places the scenario's parts in a fresh world: the checks that must pass before any log is
+/// written.
+pub fn build_world(sc: &Scenario) -> Result<SimWorld, RunError> {
+    let input = |line: usize, message: String| RunError::Input {
+        path: sc.path.clone(),
+        line,
+        message,
+    };
+    let mut sim = SimWorld::new(&sc.world, sc.timestep).map_err(|e| input(0, e.to_string()))?;
+    let mut rng = ChaCha8Rng::seed_from_u64(sc.seed);
+    for p in &sc.placements {
+        let def = sc.world.part(&p.part).expect("validated on load");
+        match &p.pose {
+            PoseSpec::Fixed(pose) => {
+                sim.add_part(&p.name, def, *pose)
+                    .map_err(|e| input(p.line, format!("place `{}`: {e}", p.name)))?;
+            }
+            PoseSpec::Random { x, y, theta } => {
+                let mut last = None;
+                for _ in 0..1000 {
+                    let pose = Pose::new(
+                        draw(&mut rng, *x),
+                        draw(&mut rng, *y),
+                        draw(&mut rng, *theta),
+                    );
+                    match sim.add_part(&p.name, def, pose) {
+                        Ok(_) => {
+                            last = None;
+                            break;
+                        }
+                        Err(e @ SimError::Overlap { .. }) => last = Some(e),
+                        Err(e) => return Err(input(p.line, format!("place `{}`: {e}", p.name))),
+                    }
+                }
+                if let Some(e) = last {
+                    return Err(input(
+                        p.line,
+                        format!(
+                            "place `{}`: no random pose in 1000 draws avoids overlap (last: {e})",
+                            p.name
+                        ),
+                    ));
+                }
+            }
+        }
+    }
+    Ok(sim)
+}
+
+fn draw(rng: &mut ChaCha8Rng, (a, b): (f64, f64)) -> f64 {
+    if a == b {
+        a
+    } else {
+        rng.random_range(a..b)
+    }
+}
+
+/// Runs a scenario and writes `<log_dir>/<name>.mcap`. `interrupt`, when set during the run,
+/// stops it and still finishes the log.
+pub fn run_scenario(
+    sc: &Scenario,
+    opts: &RunOptions,
+    interrupt: Option<&AtomicBool>,
+) -> Result<RunReport, RunError> {
+    let sim = build_world(sc)?;
+    let path = opts.log_dir.join(format!("{}.mcap", sc.name));
+    let log = LogWriter::create(&path)?;
+    let n = sim.parts.len();
+    let mut r = Runner {
+        sc,
+        sim,
+        log,
+        settled: vec![None; n],
+        implicit: Vec::new(),
+        interrupt,
+        max_steps: (sc.duration / sc.timestep).ceil() as u64,
+    };
+    let outcome = r.run();
+    let (fault, interrupted) = match outcome {
+        Ok(()) => (None, false),
+        Err(Stop::Fault(f)) => (Some(f), false),
+        Err(Stop::Interrupted) => (Some("interrupted (SIGINT)".to_string()), true),
+        Err(Stop::Log(e)) => return Err(e.into()),
+    };
+    let t = r.sim.time();
+    if let Some(f) = &fault {
+        r.log.event(t, Level::Error, "fault", f)?;
+        r.implicit.push(log::Expectation {
+            what: "the run completes without a fault".into(),
+            passed: false,
+            detail: f.clone(),
+        });
+    }
+    let mut results: Vec<log::Expectation> =
+        sc.expectations.iter().map(|e| r.evaluate(e)).collect();
+    results.append(&mut r.implicit);
+    for e in &results {
+        r.log.expectation(t, e)?;
+    }
+    let passed = fault.is_none() && results.iter().all(|e| e.passed);
+    r.log.event(
+        t,
+        if passed { Level::Info } else { Level::Error },
+        "end",
+        &format!(
+            "{}: {} of {} expectations held",
+            if passed { "passed" } else { "failed" },
+            results.iter().filter(|e| e.passed).count(),
+            results.len()
+        ),
+    )?;
+    let final_poses = (0..n)
+        .map(|i| (r.sim.parts[i].name.clone(), r.sim.part_pose(i)))
+        .collect();
+    let steps = r.sim.steps();
+    let log = r.log.finish()?;
+    Ok(RunReport {
+        name: sc.name.clone(),
+        passed,
+        log,
+        expectations: results,
+        fault,
+        interrupted,
+        sim_time: t,
+        steps,
+        final_poses,
+    })
+}
+
+impl Runner<'_> {
+    fn run(&mut self) -> Result<(), Stop> {
+        let mut scene = static_entities(&self.sc.world);
+        for p in &self.sim.parts {
+            scene.push(body_entity(&p.name, &p.polygon, colours::PART));
+        }
+        for (name, poly) in self.sim.pusher_polygons() {
+            let pose = self.sim.pusher_pose(&name).unwrap_or_default();
+            scene.push(body_entity(
+                &name,
+                &poly.transformed(&pose.inverse()),
+                colours::PUSHER,
+            ));
+        }
+        self.log.scene(0.0, &scene)?;
+        self.log_poses()?;
+        self.log.event(
+            0.0,
+            Level::Info,
+            "start",
+            &format!(
+                "scenario `{}` in world `{}`: {} parts, dt = {} s, seed {}",
+                self.sc.name,
+                self.sc.world.name,
+                self.sim.parts.len(),
+                self.sc.timestep,
+                self.sc.seed
+            ),
+        )?;
+        for w in &self.sc.world.warnings {
+            self.log.event(0.0, Level::Warning, "world", w)?;
+        }
+        for a in &self.sc.timeline {
+            self.action(a)?;
+        }
+        self.log_poses()?;
+        Ok(())
+    }
+
+    fn log_poses(&mut self) -> Result<(), LogError> {
+        let t = self.sim.time();
+        self.log.poses(t, "world", &self.sim.body_poses())
+    }
+
+    fn step(&mut self) -> Result<(), Stop> {
+        if self.sim.steps() >= self.max_steps {
+            return Err(Stop::Fault(format!(
+                "the run reached its duration limit of {} s before the timeline ended",
+                self.sc.duration
+            )));
+        }
+        if let Some(flag) = self.interrupt {
+            if flag.load(Ordering::Relaxed) {
+                return Err(Stop::Interrupted);
+            }
+        }
+        self.sim
+            .step()
+            .map_err(|f: SimFault| Stop::Fault(f.to_string()))?;
+        if self.sim.steps() % self.sc.log_every as u64 == 0 {
+            self.log_poses()?;
+        }
+        Ok(())
+    }
+
+    fn steps_for(&self, duration: f64) -> u64 {
+        (duration / self.sc.timestep).round().max(1.0) as u64
+    }
+
+    fn index(&self, name: &str) -> usize {
+        self.sim.part_index(name).expect("validated on load")
+    }
+
+    fn action(&mut self, a: &Action) -> Result<(), Stop> {
+        let t = self.sim.time();
+        match a {
+            Action::Push { part, accel } => {
+                let i = self.index(part);
+                self.sim.set_push(i, Some(*accel));
+                self.log.event(
+                    t,
+                    Level::Info,
+                    "push",
+                    &format!("push `{part}` at ({:.3}, {:.3}) units/s²", accel.x, accel.y),
+                )?;
+            }
+            Action::Release { part } => {
+                let i = self.index(part);
+                self.sim.set_push(i, None);
+                self.log
+                    .event(t, Level::Info, "release", &format!("release `{part}`"))?;
+            }
+            Action::Move {
+                body,
+                velocity,
+                angular,
+                duration,
+            } => {
+                self.sim
+                    .set_kinematic_velocity(body, *velocity, *angular)
+                    .map_err(|e| Stop::Fault(e.to_string()))?;
+                self.log.event(
+                    t,
+                    Level::Info,
+                    "move",
+                    &format!(
+                        "move `{body}` at ({:.3}, {:.3}) for {duration} s",
+                        velocity.x, velocity.y
+                    ),
+                )?;
+                for _ in 0..self.steps_for(*duration) {
+                    self.step()?;
+                }
+                self.sim
+                    .set_kinematic_velocity(body, crate::geometry::Vector::zeros(), 0.0)
+                    .map_err(|e| Stop::Fault(e.to_string()))?;
+            }
+            Action::Wait { duration } => {
+                for _ in 0..self.steps_for(*duration) {
+                    self.step()?;
+                }
+            }
+            Action::Settle {
+                part,
+                speed,
+                angular_speed,
+                hold,
+                timeout,
+            } => self.settle(part.as_deref(), *speed, *angular_speed, *hold, *timeout)?,
+        }
+        Ok(())
+    }
+
+    fn settle(
+        &mut self,
+        part: Option<&str>,
+        speed: f64,
+        angular_speed: f64,
+        hold: f64,
+        timeout: f64,
+    ) -> Result<(), Stop> {
+        let which: Vec<usize> = match part {
+            Some(p) => vec![self.index(p)],
+            None => (0..self.sim.parts.len()).collect(),
+        };
+        let hold_steps = (hold / self.sc.timestep).round() as u64;
+        let max = self.steps_for(timeout);
+        let mut slow = vec![0u64; which.len()];
+        let start = self.sim.time();
+        for _ in 0..max {
+            self.step()?;
+            let mut all = true;
+            for (k, &i) in which.iter().enumerate() {
+                let (v, w) = self.sim.part_velocity(i);
+                if v.norm() < speed && w.abs() < angular_speed {
+                    slow[k] += 1;
+                } else {
+                    slow[k] = 0;
+                }
+                all &= slow[k] > hold_steps;
+            }
+            if all {
+                let t = self.sim.time();
+                for &i in &which {
+                    self.settled[i] = Some(true);
+                    let p = self.sim.part_pose(i);
+                    let name = self.sim.parts[i].name.clone();
+                    self.log.json(
+                        "/settle",
+                        t,
+                        &json!({"part": name, "settled": true, "after": t - start, "pose": {"x": p.x, "y": p.y, "theta": p.theta}}),
+                    )?;
+                }
+                self.log.event(
+                    t,
+                    Level::Info,
+                    "settle",
+                    &format!("settled after {:.3} s", t - start),
+                )?;
+                return Ok(());
+            }
+        }
+        let t = self.sim.time();
+        for &i in &which {
+            self.settled[i] = Some(false);
+        }
+        let names: Vec<String> = which
+            .iter()
+            .map(|&i| self.sim.parts[i].name.clone())
+            .collect();
+        let msg = format!("{} did not settle within {timeout} s", names.join(", "));
+        self.log.event(t, Level::Warning, "settle", &msg)?;
+        self.implicit.push(log::Expectation {
+            what: format!("{} settles within {timeout} s", names.join(", ")),
+            passed: false,
+            detail: msg,
+        });
+        Ok(())
+    }
+
+    fn evaluate(&self, e: &Expectation) -> log::Expectation {
+        match e {
+            Expectation::Pose {
+                part,
+                pose,
+                position_tolerance,
+                angle_tolerance,
+                symmetry,
+            } => {
+                let got = self.sim.part_pose(self.index(part));
+                let dp = ((got.x - pose.x).powi(2) + (got.y - pose.y).powi(2)).sqrt();
+                let da = angle_error(got.theta, pose.theta, *symmetry);
+                log::Expectation {
+                    what: format!(
+                        "`{part}` ends at ({}, {}, {:.4} rad) within {} units and {:.3}°",
+                        pose.x,
+                        pose.y,
+                        pose.theta,
+                        position_tolerance,
+                        angle_tolerance.to_degrees()
+                    ),
+                    passed: dp <= *position_tolerance && da <= *angle_tolerance,
+                    detail: format!(
+                        "final pose ({:.4}, {:.4}, {:.6} rad): off by {dp:.4} units and {:.4}°",
+                        got.x,
+                        got.y,
+                        got.theta,
+                        da.to_degrees()
+                    ),
+                }
+            }
+            Expectation::Orientation {
+                part,
+                theta,
+                tolerance,
+                symmetry,
+            } => {
+                let got = self.sim.part_pose(self.index(part));
+                let da = angle_error(got.theta, *theta, *symmetry);
+                log::Expectation {
+                    what: format!(
+                        "`{part}` ends at orientation {:.3}° (mod {:.1}°) within {:.3}°",
+                        theta.to_degrees(),
+                        symmetry.to_degrees(),
+                        tolerance.to_degrees()
+                    ),
+                    passed: da <= *tolerance,
+                    detail: format!(
+                        "final θ = {:.4}°: off by {:.4}°",
+                        got.theta.to_degrees(),
+                        da.to_degrees()
+                    ),
+                }
+            }
+            Expectation::Against {
+                part,
+                fences,
+                tolerance,
+            } => {
+                let poly = self.sim.part_world_polygon(self.index(part));
+                let segs = self.sim.fence_segments();
+                let mut gaps = Vec::new();
+                let mut ok = true;
+                for f in fences {
+                    let (_, a, b) = segs
+                        .iter()
+                        .find(|(n, _, _)| n == f)
+                        .expect("validated on load");
+                    let d = polygon_segment_distance(&poly, a, b);
+                    ok &= d <= *tolerance;
+                    gaps.push(format!("{f}: {d:.4}"));
+                }
+                log::Expectation {
+                    what: format!(
+                        "`{part}` rests against {} within {tolerance} units",
+                        fences.join(" and ")
+                    ),
+                    passed: ok,
+                    detail: format!("distance to each fence: {}", gaps.join(", ")),
+                }
+            }
+            Expectation::Settled { part } => {
+                let s = self.settled[self.index(part)];
+                log::Expectation {
+                    what: format!("`{part}` settled"),
+                    passed: s == Some(true),
+                    detail: match s {
+                        Some(true) => "settled".into(),
+                        Some(false) => "timed out while settling".into(),
+                        None => "no settle step ran for this part".into(),
+                    },
+                }
+            }
+        }
+    }
+}
+
+/// |a − b| modulo `period`, in [0, period/2].
+pub fn angle_error(a: f64, b: f64, period: f64) -> f64 {
+    let d = (a - b).rem_euclid(period);
+    d.min(period - d)
+}
+
+/// Distance between a polygon's boundary and a segment (0 if they touch or cross).
+pub fn polygon_segment_distance(poly: &crate::geometry::Polygon, a: &Point, b: &Point) -> f64 {
+    let mut d = poly.boundary_distance(a).min(poly.boundary_distance(b));
+    for v in poly.vertices() {
+        d = d.min(point_segment_distance(v, a, b));
+    }
+    for (c, e) in poly.edges() {
+        if crate::geometry::predicates::segments_intersect(a, b, &c, &e) {
+            return 0.0;
+        }
+    }
+    d
+}
+
+/// The log path a scenario will write.
+pub fn log_path(sc: &Scenario, dir: &Path) -> PathBuf {
+    dir.join(format!("{}.mcap", sc.name))
+}

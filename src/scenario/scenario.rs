@@ -1,0 +1,714 @@
+//! Scenario files: a world, a seed, the timestep and duration, placements, a timeline of actions
+//! and expectations. Every key is documented in `scenarios/README.md`.
+
+use super::source::{FileError, Source};
+use super::values::{Angle, Num, PoseValue, Pt};
+use super::world::{
+    finite_pose, finite_pt, load_world, opt_nonneg, opt_positive, positive, stem, World,
+};
+use crate::geometry::{Pose, Vector};
+use serde::Deserialize;
+use std::path::{Path, PathBuf};
+use toml::Spanned;
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ScenarioFile {
+    scenario: Meta,
+    #[serde(default)]
+    place: Vec<PlaceFile>,
+    #[serde(default)]
+    step: Vec<Spanned<StepFile>>,
+    #[serde(default)]
+    expect: Vec<Spanned<ExpectFile>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Meta {
+    name: Option<String>,
+    description: Option<String>,
+    world: Spanned<String>,
+    #[serde(default)]
+    seed: u64,
+    timestep: Option<Num>,
+    duration: Option<Num>,
+    log_every: Option<Spanned<u32>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct PlaceFile {
+    part: Spanned<String>,
+    name: Option<Spanned<String>>,
+    pose: Option<Spanned<PoseValue>>,
+    random: Option<Spanned<RandomPose>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RandomPose {
+    x: [f64; 2],
+    y: [f64; 2],
+    theta: [Angle; 2],
+}
+
+/// One `[[step]]` table. Keys are checked against the action's own list after parsing, so an
+/// error can name the key, its line and the action.
+#[derive(Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+struct StepFile {
+    action: Option<Spanned<String>>,
+    part: Option<Spanned<String>>,
+    direction: Option<Spanned<Angle>>,
+    acceleration: Option<Num>,
+    body: Option<Spanned<String>>,
+    velocity: Option<Pt>,
+    angular: Option<Spanned<Angle>>,
+    duration: Option<Num>,
+    speed: Option<Num>,
+    angular_speed: Option<Spanned<Angle>>,
+    hold: Option<Num>,
+    timeout: Option<Num>,
+}
+
+impl StepFile {
+    fn present(&self) -> Vec<&'static str> {
+        let mut v = Vec::new();
+        macro_rules! has {
+            ($($f:ident),*) => { $( if self.$f.is_some() { v.push(stringify!($f)); } )* };
+        }
+        has!(
+            part,
+            direction,
+            acceleration,
+            body,
+            velocity,
+            angular,
+            duration,
+            speed,
+            angular_speed,
+            hold,
+            timeout
+        );
+        v
+    }
+}
+
+/// One `[[expect]]` table, checked against its kind's key list after parsing.
+#[derive(Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+struct ExpectFile {
+    kind: Option<Spanned<String>>,
+    part: Option<Spanned<String>>,
+    pose: Option<Spanned<PoseValue>>,
+    position_tolerance: Option<Num>,
+    angle_tolerance: Option<Spanned<Angle>>,
+    symmetry: Option<Spanned<Angle>>,
+    fences: Option<Spanned<Vec<String>>>,
+    tolerance: Option<Spanned<toml::Value>>,
+    theta: Option<Spanned<Angle>>,
+}
+
+impl ExpectFile {
+    fn present(&self) -> Vec<&'static str> {
+        let mut v = Vec::new();
+        macro_rules! has {
+            ($($f:ident),*) => { $( if self.$f.is_some() { v.push(stringify!($f)); } )* };
+        }
+        has!(
+            part,
+            pose,
+            position_tolerance,
+            angle_tolerance,
+            symmetry,
+            fences,
+            tolerance,
+            theta
+        );
+        v
+    }
+}
+
+/// The keys each action takes: (required, optional).
+const STEP_KEYS: &[(&str, &[&str], &[&str])] = &[
+    ("push", &["part", "direction", "acceleration"], &[]),
+    ("release", &["part"], &[]),
+    ("move", &["body", "velocity", "duration"], &["angular"]),
+    ("wait", &["duration"], &[]),
+    (
+        "settle",
+        &["timeout"],
+        &["part", "speed", "angular_speed", "hold"],
+    ),
+];
+
+/// The keys each expectation kind takes: (required, optional).
+const EXPECT_KEYS: &[(&str, &[&str], &[&str])] = &[
+    (
+        "pose",
+        &["part", "pose", "position_tolerance", "angle_tolerance"],
+        &["symmetry"],
+    ),
+    ("against", &["part", "fences", "tolerance"], &[]),
+    ("settled", &["part"], &[]),
+    (
+        "orientation",
+        &["part", "theta", "tolerance"],
+        &["symmetry"],
+    ),
+];
+
+/// Checks a table's keys against its kind's lists; returns the kind.
+fn check_keys(
+    src: &Source,
+    table: &str,
+    index: usize,
+    tag_key: &str,
+    tag: &Option<Spanned<String>>,
+    span: std::ops::Range<usize>,
+    present: &[&str],
+    lists: &[(&str, &[&str], &[&str])],
+) -> Result<String, FileError> {
+    let kinds: Vec<&str> = lists.iter().map(|(k, _, _)| *k).collect();
+    let Some(tag) = tag else {
+        return Err(src.error(
+            span,
+            format!(
+                "key `{table}[{index}].{tag_key}`: missing; one of {}",
+                kinds.join(", ")
+            ),
+        ));
+    };
+    let Some((_, req, opt)) = lists.iter().find(|(k, _, _)| k == tag.get_ref()) else {
+        return Err(src.error(
+            tag.span(),
+            format!(
+                "key `{table}[{index}].{tag_key}`: unknown {tag_key} `{}`; one of {}",
+                tag.get_ref(),
+                kinds.join(", ")
+            ),
+        ));
+    };
+    for r in req.iter() {
+        if !present.contains(r) {
+            return Err(src.error(
+                span.clone(),
+                format!(
+                    "key `{table}[{index}].{r}`: required by {tag_key} `{}`",
+                    tag.get_ref()
+                ),
+            ));
+        }
+    }
+    for p in present {
+        if !req.contains(p) && !opt.contains(p) {
+            return Err(src.error(
+                span.clone(),
+                format!(
+                    "key `{table}[{index}].{p}`: not used by {tag_key} `{}` (it takes {})",
+                    tag.get_ref(),
+                    req.iter()
+                        .chain(opt.iter())
+                        .copied()
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                ),
+            ));
+        }
+    }
+    Ok(tag.get_ref().clone())
+}
+
+/// Where a part starts.
+#[derive(Clone, Debug, PartialEq)]
+pub enum PoseSpec {
+    /// A fixed pose.
+    Fixed(Pose),
+    /// Drawn uniformly from ranges with the scenario's seeded generator.
+    Random {
+        /// Range of x.
+        x: (f64, f64),
+        /// Range of y.
+        y: (f64, f64),
+        /// Range of theta.
+        theta: (f64, f64),
+    },
+}
+
+/// A part placed at the start of the run.
+#[derive(Clone, Debug)]
+pub struct Placement {
+    /// The part definition's name in the world.
+    pub part: String,
+    /// The instance name (default: the part's name).
+    pub name: String,
+    /// The starting pose.
+    pub pose: PoseSpec,
+    /// Where it was written (line), for errors found when placing.
+    pub line: usize,
+}
+
+/// One action of the timeline; they run in order, each starting when the previous ends.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Action {
+    /// Start a constant in-plane push on a part, as on a tilted tray: an acceleration along
+    /// `direction` (force = mass × acceleration). It lasts until released. Takes no time.
+    Push {
+        /// Instance name.
+        part: String,
+        /// Acceleration vector.
+        accel: Vector,
+    },
+    /// Stop a part's push. Takes no time.
+    Release {
+        /// Instance name.
+        part: String,
+    },
+    /// Move a pusher or movable fence at a constant velocity for a duration, then stop it.
+    Move {
+        /// Pusher or fence name.
+        body: String,
+        /// Linear velocity.
+        velocity: Vector,
+        /// Angular velocity (rad/s).
+        angular: f64,
+        /// How long.
+        duration: f64,
+    },
+    /// Let time pass.
+    Wait {
+        /// How long.
+        duration: f64,
+    },
+    /// Run until the part (or every part) has stayed below both speeds for `hold` seconds, or
+    /// `timeout` passes (then the run records a failed "settle" expectation).
+    Settle {
+        /// Instance name, or every part.
+        part: Option<String>,
+        /// Linear speed threshold (default 0.5 world units/s).
+        speed: f64,
+        /// Angular speed threshold (default 0.5°/s).
+        angular_speed: f64,
+        /// How long the part must stay slow (default 0.25 s).
+        hold: f64,
+        /// Give up after this long.
+        timeout: f64,
+    },
+}
+
+/// What must hold at the end of the run.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Expectation {
+    /// The part's final pose is within tolerances of a pose (angles compared modulo `symmetry`).
+    Pose {
+        /// Instance name.
+        part: String,
+        /// The expected pose.
+        pose: Pose,
+        /// Position tolerance (world units).
+        position_tolerance: f64,
+        /// Angle tolerance (rad).
+        angle_tolerance: f64,
+        /// Angles equal modulo this (rad; default 2π).
+        symmetry: f64,
+    },
+    /// The part rests against each named fence: its boundary comes within `tolerance` of the
+    /// fence's working face.
+    Against {
+        /// Instance name.
+        part: String,
+        /// Fence names.
+        fences: Vec<String>,
+        /// Distance tolerance (world units).
+        tolerance: f64,
+    },
+    /// The part met its last settle condition (it did not time out).
+    Settled {
+        /// Instance name.
+        part: String,
+    },
+    /// The part's final orientation is within `tolerance` of `theta` modulo `symmetry`.
+    Orientation {
+        /// Instance name.
+        part: String,
+        /// Expected orientation.
+        theta: f64,
+        /// Tolerance (rad).
+        tolerance: f64,
+        /// Angles equal modulo this (rad; default 2π).
+        symmetry: f64,
+    },
+}
+
+/// A validated scenario with its world.
+#[derive(Clone, Debug)]
+pub struct Scenario {
+    /// The file.
+    pub path: PathBuf,
+    /// Name (default: the file stem); names the log `logs/<name>.mcap`.
+    pub name: String,
+    /// Free text.
+    pub description: String,
+    /// The world it runs in.
+    pub world: World,
+    /// Seed of the run's portable generator (default 0).
+    pub seed: u64,
+    /// Timestep, s (default 1/240).
+    pub timestep: f64,
+    /// Longest simulated time, s (default 60): a run that reaches it stops with a fault.
+    pub duration: f64,
+    /// Log every k-th step (default 4).
+    pub log_every: u32,
+    /// Initial placements.
+    pub placements: Vec<Placement>,
+    /// The timeline.
+    pub timeline: Vec<Action>,
+    /// Expectations checked at the end.
+    pub expectations: Vec<Expectation>,
+}
+
+/// Loads and validates a scenario file and the world it names (relative to the scenario's
+/// folder).
+pub fn load_scenario(path: &Path) -> Result<Scenario, FileError> {
+    let src = Source::read(path)?;
+    scenario_from_source(&src)
+}
+
+/// Validates a scenario from its text; its world is loaded relative to `src.path`.
+pub fn scenario_from_source(src: &Source) -> Result<Scenario, FileError> {
+    let f: ScenarioFile = src.parse()?;
+    let m = &f.scenario;
+    let wpath = src
+        .path
+        .parent()
+        .unwrap_or_else(|| Path::new("."))
+        .join(m.world.get_ref());
+    if wpath.extension().and_then(|e| e.to_str()) != Some("toml") {
+        return Err(src.error(
+            m.world.span(),
+            "key `scenario.world`: must name a .toml world file",
+        ));
+    }
+    if same_file(&wpath, &src.path) {
+        return Err(src.error(
+            m.world.span(),
+            "key `scenario.world`: a scenario cannot name itself as its world",
+        ));
+    }
+    let world = load_world(&wpath).map_err(|e| {
+        if e.line == 0 && !wpath.exists() {
+            src.error(
+                m.world.span(),
+                format!(
+                    "key `scenario.world`: world file {} not found",
+                    wpath.display()
+                ),
+            )
+        } else {
+            e
+        }
+    })?;
+    let timestep = opt_positive(src, &m.timestep, "scenario.timestep", 1.0 / 240.0)?;
+    if timestep > 0.1 {
+        let n = m.timestep.as_ref().unwrap();
+        return Err(src.error(
+            n.span(),
+            "key `scenario.timestep`: above 0.1 s is too coarse for contact",
+        ));
+    }
+    let duration = opt_positive(src, &m.duration, "scenario.duration", 60.0)?;
+    if duration / timestep > 1e8 {
+        let n = m.duration.as_ref().unwrap();
+        return Err(src.error(n.span(), "key `scenario.duration`: more than 1e8 steps"));
+    }
+    let log_every = match &m.log_every {
+        Some(s) if *s.get_ref() == 0 => {
+            return Err(src.error(s.span(), "key `scenario.log_every`: must be ≥ 1"))
+        }
+        Some(s) => *s.get_ref(),
+        None => 4,
+    };
+    let mut placements: Vec<Placement> = Vec::new();
+    for p in &f.place {
+        let part = p.part.get_ref().clone();
+        if world.part(&part).is_none() {
+            return Err(src.error(
+                p.part.span(),
+                format!(
+                    "key `place.part`: world `{}` has no part `{part}`",
+                    world.name
+                ),
+            ));
+        }
+        let name = p
+            .name
+            .as_ref()
+            .map_or(part.clone(), |n| n.get_ref().clone());
+        if placements.iter().any(|q| q.name == name) {
+            let span = p.name.as_ref().map_or(p.part.span(), |n| n.span());
+            return Err(src.error(
+                span,
+                format!(
+                    "key `place.name`: `{name}` is placed twice; give each copy a distinct `name`"
+                ),
+            ));
+        }
+        let pose = match (&p.pose, &p.random) {
+            (Some(ps), None) => PoseSpec::Fixed(finite_pose(src, ps, "place.pose")?),
+            (None, Some(r)) => {
+                let rr = r.get_ref();
+                let ok = |a: f64, b: f64| a.is_finite() && b.is_finite() && a <= b;
+                if !(ok(rr.x[0], rr.x[1])
+                    && ok(rr.y[0], rr.y[1])
+                    && ok(rr.theta[0].0, rr.theta[1].0))
+                {
+                    return Err(src.error(
+                        r.span(),
+                        "key `place.random`: each range must be [low, high] with finite low ≤ high",
+                    ));
+                }
+                PoseSpec::Random {
+                    x: (rr.x[0], rr.x[1]),
+                    y: (rr.y[0], rr.y[1]),
+                    theta: (rr.theta[0].0, rr.theta[1].0),
+                }
+            }
+            _ => {
+                return Err(src.error(
+                    p.part.span(),
+                    "key `place`: give exactly one of `pose` or `random`",
+                ))
+            }
+        };
+        placements.push(Placement {
+            part,
+            name,
+            pose,
+            line: src.line_col(p.part.span().start).0,
+        });
+    }
+    let instance = |name: &Spanned<String>, key: &str| -> Result<String, FileError> {
+        if placements.iter().any(|p| p.name == *name.get_ref()) {
+            Ok(name.get_ref().clone())
+        } else {
+            Err(src.error(
+                name.span(),
+                format!("key `{key}`: no placed part named `{}`", name.get_ref()),
+            ))
+        }
+    };
+    let angle = |a: &Spanned<Angle>, key: &str, positive_only: bool| -> Result<f64, FileError> {
+        let v = a.get_ref().0;
+        if !v.is_finite() || (positive_only && v <= 0.0) {
+            return Err(src.error(
+                a.span(),
+                format!(
+                    "key `{key}`: must be a finite angle{}",
+                    if positive_only { " > 0" } else { "" }
+                ),
+            ));
+        }
+        Ok(v)
+    };
+    let mut timeline = Vec::new();
+    for (i, s) in f.step.iter().enumerate() {
+        let span = s.span();
+        let st = s.get_ref();
+        let kind = check_keys(
+            src,
+            "step",
+            i,
+            "action",
+            &st.action,
+            span.clone(),
+            &st.present(),
+            STEP_KEYS,
+        )?;
+        let k = |f: &str| format!("step[{i}].{f}");
+        timeline.push(match kind.as_str() {
+            "push" => {
+                let part = instance(st.part.as_ref().unwrap(), &k("part"))?;
+                let dir = angle(st.direction.as_ref().unwrap(), &k("direction"), false)?;
+                let a = positive(src, st.acceleration.as_ref().unwrap(), &k("acceleration"))?;
+                Action::Push {
+                    part,
+                    accel: Vector::new(dir.cos(), dir.sin()) * a,
+                }
+            }
+            "release" => Action::Release {
+                part: instance(st.part.as_ref().unwrap(), &k("part"))?,
+            },
+            "move" => {
+                let body = st.body.as_ref().unwrap();
+                let b = body.get_ref();
+                let movable = world.pushers.iter().any(|p| &p.name == b)
+                    || world.fences.iter().any(|f| &f.name == b && f.movable);
+                if !movable {
+                    return Err(src.error(
+                        body.span(),
+                        format!(
+                            "key `{}`: `{b}` is not a pusher or a movable fence of world `{}`",
+                            k("body"),
+                            world.name
+                        ),
+                    ));
+                }
+                Action::Move {
+                    body: b.clone(),
+                    velocity: finite_pt(src, st.velocity.as_ref().unwrap(), &k("velocity"))?.coords,
+                    angular: match &st.angular {
+                        Some(a) => angle(a, &k("angular"), false)?,
+                        None => 0.0,
+                    },
+                    duration: positive(src, st.duration.as_ref().unwrap(), &k("duration"))?,
+                }
+            }
+            "wait" => Action::Wait {
+                duration: positive(src, st.duration.as_ref().unwrap(), &k("duration"))?,
+            },
+            "settle" => Action::Settle {
+                part: match &st.part {
+                    Some(p) => Some(instance(p, &k("part"))?),
+                    None => None,
+                },
+                speed: opt_positive(src, &st.speed, &k("speed"), 0.5)?,
+                angular_speed: match &st.angular_speed {
+                    Some(a) => angle(a, &k("angular_speed"), true)?,
+                    None => 0.5f64.to_radians(),
+                },
+                hold: opt_nonneg(src, &st.hold, &k("hold"), 0.25)?,
+                timeout: positive(src, st.timeout.as_ref().unwrap(), &k("timeout"))?,
+            },
+            _ => unreachable!("check_keys accepts only listed actions"),
+        });
+    }
+    let mut expectations = Vec::new();
+    for (i, e) in f.expect.iter().enumerate() {
+        let span = e.span();
+        let ex = e.get_ref();
+        let kind = check_keys(
+            src,
+            "expect",
+            i,
+            "kind",
+            &ex.kind,
+            span.clone(),
+            &ex.present(),
+            EXPECT_KEYS,
+        )?;
+        let k = |f: &str| format!("expect[{i}].{f}");
+        let part = instance(ex.part.as_ref().unwrap(), &k("part"))?;
+        let symmetry = match &ex.symmetry {
+            Some(s) => angle(s, &k("symmetry"), true)?,
+            None => std::f64::consts::TAU,
+        };
+        expectations.push(match kind.as_str() {
+            "pose" => Expectation::Pose {
+                part,
+                pose: finite_pose(src, ex.pose.as_ref().unwrap(), &k("pose"))?,
+                position_tolerance: positive(
+                    src,
+                    ex.position_tolerance.as_ref().unwrap(),
+                    &k("position_tolerance"),
+                )?,
+                angle_tolerance: angle(
+                    ex.angle_tolerance.as_ref().unwrap(),
+                    &k("angle_tolerance"),
+                    true,
+                )?,
+                symmetry,
+            },
+            "against" => {
+                let fences = ex.fences.as_ref().unwrap();
+                for fname in fences.get_ref() {
+                    if world.fence(fname).is_none() {
+                        return Err(src.error(
+                            fences.span(),
+                            format!(
+                                "key `{}`: world `{}` has no fence `{fname}`",
+                                k("fences"),
+                                world.name
+                            ),
+                        ));
+                    }
+                }
+                if fences.get_ref().is_empty() {
+                    return Err(src.error(
+                        fences.span(),
+                        format!("key `{}`: name at least one fence", k("fences")),
+                    ));
+                }
+                Expectation::Against {
+                    part,
+                    fences: fences.get_ref().clone(),
+                    tolerance: length_value(src, ex.tolerance.as_ref().unwrap(), &k("tolerance"))?,
+                }
+            }
+            "settled" => Expectation::Settled { part },
+            "orientation" => Expectation::Orientation {
+                part,
+                theta: angle(ex.theta.as_ref().unwrap(), &k("theta"), false)?,
+                tolerance: angle_value(src, ex.tolerance.as_ref().unwrap(), &k("tolerance"))?,
+                symmetry,
+            },
+            _ => unreachable!("check_keys accepts only listed kinds"),
+        });
+    }
+    Ok(Scenario {
+        path: src.path.clone(),
+        name: m.name.clone().unwrap_or_else(|| stem(&src.path)),
+        description: m.description.clone().unwrap_or_default(),
+        world,
+        seed: m.seed,
+        timestep,
+        duration,
+        log_every,
+        placements,
+        timeline,
+        expectations,
+    })
+}
+
+/// A positive length from a TOML number.
+fn length_value(src: &Source, v: &Spanned<toml::Value>, key: &str) -> Result<f64, FileError> {
+    let x = match v.get_ref() {
+        toml::Value::Float(f) => *f,
+        toml::Value::Integer(i) => *i as f64,
+        _ => {
+            return Err(src.error(
+                v.span(),
+                format!("key `{key}`: expected a length (a number)"),
+            ))
+        }
+    };
+    if !(x.is_finite() && x > 0.0) {
+        return Err(src.error(
+            v.span(),
+            format!("key `{key}`: must be a finite number > 0, got {x}"),
+        ));
+    }
+    Ok(x)
+}
+
+/// A positive angle from a TOML number (radians) or a "…deg" string.
+fn angle_value(src: &Source, v: &Spanned<toml::Value>, key: &str) -> Result<f64, FileError> {
+    let x = match v.get_ref() {
+        toml::Value::Float(f) => *f,
+        toml::Value::Integer(i) => *i as f64,
+        toml::Value::String(s) => crate::units::parse_angle(s)
+            .map_err(|e| src.error(v.span(), format!("key `{key}`: {e}")))?,
+        _ => return Err(src.error(v.span(), format!("key `{key}`: expected an angle"))),
+    };
+    if !(x.is_finite() && x > 0.0) {
+        return Err(src.error(v.span(), format!("key `{key}`: must be a finite angle > 0")));
+    }
+    Ok(x)
+}
+
+fn same_file(a: &Path, b: &Path) -> bool {
+    match (a.canonicalize(), b.canonicalize()) {
+        (Ok(x), Ok(y)) => x == y,
+        _ => false,
+    }
+}

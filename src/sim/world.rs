@@ -1,0 +1,580 @@
+//! Building and stepping the Rapier world.
+
+use super::convert::{pose_to_rapier, pt_to_rapier, vec_from_rapier, vec_to_rapier};
+use super::support_friction::SupportFriction;
+use crate::geometry::{angle_diff, convex_decomposition, Point, Polygon, Pose, Vector};
+use crate::scenario::{Combine, PartDef, World};
+use crate::sensing::scene::Scene;
+use rapier2d_f64::prelude as rp;
+
+/// Why a world could not be built.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum SimError {
+    /// The timestep is not a positive finite number.
+    #[error("timestep {0} must be a finite number > 0")]
+    BadTimestep(f64),
+    /// Two placed parts have the same instance name.
+    #[error("a part named `{0}` is already placed")]
+    DuplicatePart(String),
+    /// A placed part overlaps a fence or another part.
+    #[error("part `{part}` placed at {pose:?} overlaps {other}")]
+    Overlap {
+        /// The part being placed.
+        part: String,
+        /// Its pose.
+        pose: Pose,
+        /// What it overlaps.
+        other: String,
+    },
+    /// A name does not exist in the world.
+    #[error("no {kind} named `{name}` in the world")]
+    Unknown {
+        /// "part", "pusher", "fence".
+        kind: &'static str,
+        /// The name.
+        name: String,
+    },
+}
+
+/// Something went wrong during a run: the scenario stops, the log records it, exit 1.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum SimFault {
+    /// A body's state became NaN or infinite.
+    #[error("part `{part}` has a non-finite state at t = {t:.4} s")]
+    NonFinite {
+        /// The part.
+        part: String,
+        /// Simulation time.
+        t: f64,
+    },
+    /// A part's centre of mass left the table.
+    #[error("part `{part}` left the table at t = {t:.4} s")]
+    LeftTable {
+        /// The part.
+        part: String,
+        /// Simulation time.
+        t: f64,
+    },
+    /// A part's centre of mass crossed a fence's working face.
+    #[error("part `{part}` passed through fence `{fence}` at t = {t:.4} s")]
+    Tunnelled {
+        /// The part.
+        part: String,
+        /// The fence.
+        fence: String,
+        /// Simulation time.
+        t: f64,
+    },
+}
+
+/// A dynamic part in the world.
+#[derive(Clone, Debug)]
+pub struct SimPart {
+    /// Instance name (unique in the run).
+    pub name: String,
+    /// Name of its definition in the world file.
+    pub def: String,
+    /// Polygon in the part's own frame.
+    pub polygon: Polygon,
+    /// Centre of mass in the part's own frame (the true polygon's area centroid).
+    pub com_local: Point,
+    /// Mass.
+    pub mass: f64,
+    /// Moment of inertia about the centre of mass.
+    pub inertia: f64,
+    /// A constant in-plane acceleration applied as a force (the tilted tray), if any.
+    pub push: Option<Vector>,
+    handle: rp::RigidBodyHandle,
+    friction: SupportFriction,
+    theta: f64,
+    raw_angle: f64,
+    fence_side: Vec<f64>,
+    extra_force: Vector,
+    extra_torque: f64,
+}
+
+struct SimFence {
+    name: String,
+    from: Point,
+    to: Point,
+    handle: Option<rp::RigidBodyHandle>,
+}
+
+struct SimPusher {
+    name: String,
+    polygon: Polygon,
+    handle: rp::RigidBodyHandle,
+}
+
+/// The live Rapier world of a run.
+pub struct SimWorld {
+    phys: rp::PhysicsWorld,
+    /// Parts, in placement order.
+    pub parts: Vec<SimPart>,
+    fences: Vec<SimFence>,
+    pushers: Vec<SimPusher>,
+    conveyors: Vec<crate::scenario::ConveyorDef>,
+    mu_table: f64,
+    gravity: f64,
+    bounds: Option<(Point, Point)>,
+    dt: f64,
+    steps: u64,
+}
+
+fn rule(c: Combine) -> rp::CoefficientCombineRule {
+    match c {
+        Combine::Min => rp::CoefficientCombineRule::Min,
+        Combine::Max => rp::CoefficientCombineRule::Max,
+        Combine::Average => rp::CoefficientCombineRule::Average,
+        Combine::Multiply => rp::CoefficientCombineRule::Multiply,
+    }
+}
+
+impl SimWorld {
+    /// Builds the static part of a world (table, fences, pushers, conveyors) with timestep `dt`.
+    /// Parts are added with [`SimWorld::add_part`].
+    pub fn new(world: &World, dt: f64) -> Result<SimWorld, SimError> {
+        if !(dt.is_finite() && dt > 0.0) {
+            return Err(SimError::BadTimestep(dt));
+        }
+        let mut phys = rp::PhysicsWorld::new();
+        phys.gravity = rp::Vector::ZERO;
+        phys.integration_parameters.dt = dt;
+        // Contacts are tuned in metres by default; scale tolerances to the parts' size.
+        let scale = world
+            .parts
+            .iter()
+            .map(|p| p.polygon.radius_about_centroid())
+            .fold(0.0, f64::max);
+        if scale > 0.0 {
+            phys.integration_parameters.length_unit = scale;
+        }
+        let mut fences = Vec::new();
+        for f in &world.fences {
+            let d = f.to - f.from;
+            let len = d.norm();
+            let dir = d / len;
+            let right = Vector::new(dir.y, -dir.x);
+            let centre = f.from + d * 0.5 + right * (f.thickness * 0.5);
+            let angle = dir.y.atan2(dir.x);
+            let body = if f.movable {
+                rp::RigidBodyBuilder::kinematic_velocity_based()
+            } else {
+                rp::RigidBodyBuilder::fixed()
+            }
+            .pose(rp::Pose::new(pt_to_rapier(&centre), angle))
+            .build();
+            let h = phys.bodies.insert(body);
+            let col = rp::ColliderBuilder::cuboid(len * 0.5, f.thickness * 0.5)
+                .friction(f.friction)
+                .friction_combine_rule(rule(f.combine))
+                .restitution(0.0)
+                .build();
+            phys.colliders.insert_with_parent(col, h, &mut phys.bodies);
+            fences.push(SimFence {
+                name: f.name.clone(),
+                from: f.from,
+                to: f.to,
+                handle: f.movable.then_some(h),
+            });
+        }
+        let mut pushers = Vec::new();
+        for p in &world.pushers {
+            let body = rp::RigidBodyBuilder::kinematic_velocity_based()
+                .pose(pose_to_rapier(&p.pose))
+                .build();
+            let h = phys.bodies.insert(body);
+            let pts: Vec<rp::Vector> = p.polygon.vertices().iter().map(pt_to_rapier).collect();
+            let col = rp::ColliderBuilder::convex_hull(&pts)
+                .expect("a validated convex polygon has a hull")
+                .friction(p.friction)
+                .friction_combine_rule(rule(p.combine))
+                .build();
+            phys.colliders.insert_with_parent(col, h, &mut phys.bodies);
+            pushers.push(SimPusher {
+                name: p.name.clone(),
+                polygon: p.polygon.clone(),
+                handle: h,
+            });
+        }
+        Ok(SimWorld {
+            phys,
+            parts: Vec::new(),
+            fences,
+            pushers,
+            conveyors: world.conveyors.clone(),
+            mu_table: world.table.friction,
+            gravity: world.gravity,
+            bounds: world.table.bounds,
+            dt,
+            steps: 0,
+        })
+    }
+
+    /// Places a dynamic part. Its collider is the polygon (convex) or a convex decomposition of
+    /// it (non-convex); its mass properties are those of the true polygon (area centroid,
+    /// polar moment) at the definition's density. Sleeping is off: settling is detected by the
+    /// run, not by Rapier.
+    pub fn add_part(&mut self, name: &str, def: &PartDef, pose: Pose) -> Result<usize, SimError> {
+        if self.parts.iter().any(|p| p.name == name) {
+            return Err(SimError::DuplicatePart(name.into()));
+        }
+        let placed = def.polygon.transformed(&pose);
+        for f in &self.fences {
+            if segment_hits_polygon(&f.from, &f.to, &placed) {
+                return Err(SimError::Overlap {
+                    part: name.into(),
+                    pose,
+                    other: format!("fence `{}`", f.name),
+                });
+            }
+        }
+        for p in &self.parts {
+            if self.part_polygon(p).intersects(&placed) {
+                return Err(SimError::Overlap {
+                    part: name.into(),
+                    pose,
+                    other: format!("part `{}`", p.name),
+                });
+            }
+        }
+        for p in &self.pushers {
+            let pp = p
+                .polygon
+                .transformed(&pose_from_rapier(self.phys.bodies[p.handle].position()));
+            if pp.intersects(&placed) {
+                return Err(SimError::Overlap {
+                    part: name.into(),
+                    pose,
+                    other: format!("pusher `{}`", p.name),
+                });
+            }
+        }
+        let com = def.polygon.centroid();
+        let area = def.polygon.area();
+        let mass = def.density * area;
+        let inertia = def.density * def.polygon.polar_moment_about_centroid();
+        let body = rp::RigidBodyBuilder::dynamic()
+            .pose(pose_to_rapier(&pose))
+            .can_sleep(false)
+            .ccd_enabled(true)
+            .additional_mass_properties(rp::MassProperties::new(pt_to_rapier(&com), mass, inertia))
+            .build();
+        let h = self.phys.bodies.insert(body);
+        let pieces = convex_decomposition(&def.polygon);
+        let builder = if pieces.len() == 1 {
+            let pts: Vec<rp::Vector> = pieces[0].iter().map(pt_to_rapier).collect();
+            rp::ColliderBuilder::convex_hull(&pts).expect("a valid polygon has a hull")
+        } else {
+            let shapes = pieces
+                .iter()
+                .map(|piece| {
+                    let pts: Vec<rp::Vector> = piece.iter().map(pt_to_rapier).collect();
+                    (
+                        rp::Pose::IDENTITY,
+                        rp::SharedShape::convex_polyline(pts).expect("convex piece"),
+                    )
+                })
+                .collect();
+            rp::ColliderBuilder::compound(shapes)
+        };
+        let col = builder
+            .density(0.0)
+            .friction(def.friction)
+            .restitution(def.restitution)
+            .build();
+        self.phys
+            .colliders
+            .insert_with_parent(col, h, &mut self.phys.bodies);
+        let com_world = pose.apply(&com);
+        let fence_side = self
+            .fences
+            .iter()
+            .map(|f| side_of(&f.from, &f.to, &com_world))
+            .collect();
+        self.parts.push(SimPart {
+            name: name.into(),
+            def: def.name.clone(),
+            polygon: def.polygon.clone(),
+            com_local: com,
+            mass,
+            inertia,
+            push: None,
+            handle: h,
+            friction: SupportFriction::new(&def.polygon, &com, 96),
+            theta: pose.theta,
+            raw_angle: pose.theta,
+            fence_side,
+            extra_force: Vector::zeros(),
+            extra_torque: 0.0,
+        });
+        Ok(self.parts.len() - 1)
+    }
+
+    /// Index of the part with instance name `name`.
+    pub fn part_index(&self, name: &str) -> Option<usize> {
+        self.parts.iter().position(|p| p.name == name)
+    }
+
+    /// The part's pose, with `theta` unwrapped (continuous over the run).
+    pub fn part_pose(&self, i: usize) -> Pose {
+        let p = &self.parts[i];
+        let t = self.phys.bodies[p.handle].translation();
+        Pose::new(t.x, t.y, p.theta)
+    }
+
+    /// The part's polygon in world coordinates.
+    pub fn part_world_polygon(&self, i: usize) -> Polygon {
+        self.part_polygon(&self.parts[i])
+    }
+
+    fn part_polygon(&self, p: &SimPart) -> Polygon {
+        let t = self.phys.bodies[p.handle].translation();
+        p.polygon.transformed(&Pose::new(t.x, t.y, p.theta))
+    }
+
+    /// The part's centre of mass in world coordinates.
+    pub fn part_com(&self, i: usize) -> Point {
+        self.part_pose(i).apply(&self.parts[i].com_local)
+    }
+
+    /// Linear velocity of the centre of mass and angular velocity.
+    pub fn part_velocity(&self, i: usize) -> (Vector, f64) {
+        let b = &self.phys.bodies[self.parts[i].handle];
+        (vec_from_rapier(b.linvel()), b.angvel())
+    }
+
+    /// Sets or clears the constant in-plane push (an acceleration: force = mass × accel).
+    pub fn set_push(&mut self, i: usize, accel: Option<Vector>) {
+        self.parts[i].push = accel;
+    }
+
+    /// Adds a force (through the centre of mass) and torque for the next step only.
+    pub fn disturb(&mut self, i: usize, force: Vector, torque: f64) {
+        self.parts[i].extra_force += force;
+        self.parts[i].extra_torque += torque;
+    }
+
+    /// Sets a pusher's (or a movable fence's) velocity; it keeps it until set again.
+    pub fn set_kinematic_velocity(
+        &mut self,
+        name: &str,
+        v: Vector,
+        omega: f64,
+    ) -> Result<(), SimError> {
+        let h = self
+            .pushers
+            .iter()
+            .find(|p| p.name == name)
+            .map(|p| p.handle)
+            .or_else(|| {
+                self.fences
+                    .iter()
+                    .find(|f| f.name == name)
+                    .and_then(|f| f.handle)
+            })
+            .ok_or_else(|| SimError::Unknown {
+                kind: "pusher or movable fence",
+                name: name.into(),
+            })?;
+        let b = &mut self.phys.bodies[h];
+        b.set_linvel(vec_to_rapier(&v), true);
+        b.set_angvel(omega, true);
+        Ok(())
+    }
+
+    /// Pushers' world polygons, with names, in world-file order.
+    pub fn pusher_polygons(&self) -> Vec<(String, Polygon)> {
+        self.pushers
+            .iter()
+            .map(|p| {
+                (
+                    p.name.clone(),
+                    p.polygon
+                        .transformed(&pose_from_rapier(self.phys.bodies[p.handle].position())),
+                )
+            })
+            .collect()
+    }
+
+    /// A pusher's current pose.
+    pub fn pusher_pose(&self, name: &str) -> Option<Pose> {
+        self.pushers
+            .iter()
+            .find(|p| p.name == name)
+            .map(|p| pose_from_rapier(self.phys.bodies[p.handle].position()))
+    }
+
+    /// Fences' current working faces (movable fences move).
+    pub fn fence_segments(&self) -> Vec<(String, Point, Point)> {
+        self.fences
+            .iter()
+            .map(|f| (f.name.clone(), f.from, f.to))
+            .collect()
+    }
+
+    /// Simulation time (s).
+    pub fn time(&self) -> f64 {
+        self.steps as f64 * self.dt
+    }
+
+    /// The timestep (s).
+    pub fn dt(&self) -> f64 {
+        self.dt
+    }
+
+    /// Number of steps taken.
+    pub fn steps(&self) -> u64 {
+        self.steps
+    }
+
+    fn belt_velocity(&self, p: &Point) -> Vector {
+        for c in &self.conveyors {
+            if p.x >= c.min.x && p.x <= c.max.x && p.y >= c.min.y && p.y <= c.max.y {
+                return c.velocity;
+            }
+        }
+        Vector::zeros()
+    }
+
+    /// Advances one timestep: applies pushes, disturbances and support friction, steps Rapier,
+    /// then checks every part for a non-finite state, leaving the table, or passing a fence.
+    pub fn step(&mut self) -> Result<(), SimFault> {
+        for p in &mut self.parts {
+            let ext = p.push.map_or(Vector::zeros(), |a| a * p.mass) + p.extra_force;
+            let b = &mut self.phys.bodies[p.handle];
+            b.reset_forces(true);
+            b.reset_torques(true);
+            b.add_force(vec_to_rapier(&ext), true);
+            b.add_torque(p.extra_torque, true);
+            p.extra_force = Vector::zeros();
+            p.extra_torque = 0.0;
+        }
+        self.phys.step();
+        self.steps += 1;
+        self.apply_support_friction();
+        let t = self.time();
+        for k in 0..self.parts.len() {
+            let h = self.parts[k].handle;
+            let b = &self.phys.bodies[h];
+            let raw = b.rotation().angle();
+            let tr = b.translation();
+            let (lv, av) = (b.linvel(), b.angvel());
+            let p = &mut self.parts[k];
+            if !(raw.is_finite()
+                && tr.x.is_finite()
+                && tr.y.is_finite()
+                && lv.is_finite()
+                && av.is_finite())
+            {
+                return Err(SimFault::NonFinite {
+                    part: p.name.clone(),
+                    t,
+                });
+            }
+            p.theta += angle_diff(raw, p.raw_angle);
+            p.raw_angle = raw;
+            let com = self.part_com(k);
+            if let Some((lo, hi)) = self.bounds {
+                if com.x < lo.x || com.y < lo.y || com.x > hi.x || com.y > hi.y {
+                    return Err(SimFault::LeftTable {
+                        part: self.parts[k].name.clone(),
+                        t,
+                    });
+                }
+            }
+            for (fi, f) in self.fences.iter().enumerate() {
+                let s = side_of(&f.from, &f.to, &com);
+                let was = self.parts[k].fence_side[fi];
+                if was > 0.0 && s < 0.0 && within_extent(&f.from, &f.to, &com) {
+                    return Err(SimFault::Tunnelled {
+                        part: self.parts[k].name.clone(),
+                        fence: f.name.clone(),
+                        t,
+                    });
+                }
+                self.parts[k].fence_side[fi] = s;
+            }
+        }
+        Ok(())
+    }
+
+    fn apply_support_friction(&mut self) {
+        let (mu, g, dt) = (self.mu_table, self.gravity, self.dt);
+        for k in 0..self.parts.len() {
+            let (v, omega) = self.part_velocity(k);
+            let p = &self.parts[k];
+            let t = self.phys.bodies[p.handle].translation();
+            let raw = self.phys.bodies[p.handle].rotation().angle();
+            let pose = Pose::new(t.x, t.y, raw);
+            let com = pose.apply(&p.com_local);
+            let belt = |q: &Point| self.belt_velocity(q);
+            let (v2, w2) = p
+                .friction
+                .apply(mu, g, p.mass, p.inertia, dt, &com, raw, &v, omega, &belt);
+            let h = p.handle;
+            let b = &mut self.phys.bodies[h];
+            b.set_linvel(vec_to_rapier(&v2), true);
+            b.set_angvel(w2, true);
+        }
+    }
+
+    /// Poses of every body worth logging (parts and pushers), in a fixed order.
+    pub fn body_poses(&self) -> Vec<(String, Pose)> {
+        let mut v: Vec<(String, Pose)> = (0..self.parts.len())
+            .map(|i| (self.parts[i].name.clone(), self.part_pose(i)))
+            .collect();
+        for p in &self.pushers {
+            v.push((
+                p.name.clone(),
+                pose_from_rapier(self.phys.bodies[p.handle].position()),
+            ));
+        }
+        v
+    }
+}
+
+impl Scene for SimWorld {
+    fn part_polygons(&self) -> Vec<Polygon> {
+        (0..self.parts.len())
+            .map(|i| self.part_world_polygon(i))
+            .collect()
+    }
+}
+
+fn pose_from_rapier(p: &rp::Pose) -> Pose {
+    Pose::new(p.translation.x, p.translation.y, p.rotation.angle())
+}
+
+/// Signed distance-like side test: > 0 when `p` is left of `a → b`.
+fn side_of(a: &Point, b: &Point, p: &Point) -> f64 {
+    crate::geometry::predicates::orient2d(a, b, p)
+}
+
+fn within_extent(a: &Point, b: &Point, p: &Point) -> bool {
+    let d = b - a;
+    let t = (p - a).dot(&d) / d.norm_squared();
+    (0.0..=1.0).contains(&t)
+}
+
+fn segment_hits_polygon(a: &Point, b: &Point, poly: &Polygon) -> bool {
+    if poly.containment(a) == crate::geometry::Containment::Inside
+        || poly.containment(b) == crate::geometry::Containment::Inside
+    {
+        return true;
+    }
+    poly.edges().any(|(c, d)| {
+        use crate::geometry::predicates::{orientation, Orientation};
+        // Proper crossing only: touching a fence face is a valid placement.
+        let o1 = orientation(a, b, &c);
+        let o2 = orientation(a, b, &d);
+        let o3 = orientation(&c, &d, a);
+        let o4 = orientation(&c, &d, b);
+        o1 != o2
+            && o3 != o4
+            && o1 != Orientation::Collinear
+            && o2 != Orientation::Collinear
+            && o3 != Orientation::Collinear
+            && o4 != Orientation::Collinear
+    })
+}
