@@ -48,6 +48,8 @@ pub struct RunReport {
     pub steps: u64,
     /// Final pose of every part, by instance name.
     pub final_poses: Vec<(String, Pose)>,
+    /// Each part's centre-of-mass path, sampled when poses were logged.
+    pub trajectories: Vec<(String, Vec<Point>)>,
 }
 
 /// Why a run could not start or its log could not be written.
@@ -77,6 +79,7 @@ struct Runner<'a> {
     implicit: Vec<log::Expectation>,
     interrupt: Option<&'a AtomicBool>,
     max_steps: u64,
+    paths: Vec<Vec<Point>>,
 }
 
 enum Stop {
@@ -167,6 +170,7 @@ pub fn run_scenario(
         implicit: Vec::new(),
         interrupt,
         max_steps: (sc.duration / sc.timestep).ceil() as u64,
+        paths: vec![Vec::new(); n],
     };
     let outcome = r.run();
     let (fault, interrupted) = match outcome {
@@ -206,6 +210,9 @@ pub fn run_scenario(
         .map(|i| (r.sim.parts[i].name.clone(), r.sim.part_pose(i)))
         .collect();
     let steps = r.sim.steps();
+    let trajectories = (0..n)
+        .map(|i| (r.sim.parts[i].name.clone(), std::mem::take(&mut r.paths[i])))
+        .collect();
     let log = r.log.finish()?;
     Ok(RunReport {
         name: sc.name.clone(),
@@ -217,6 +224,7 @@ pub fn run_scenario(
         sim_time: t,
         steps,
         final_poses,
+        trajectories,
     })
 }
 
@@ -261,6 +269,10 @@ impl Runner<'_> {
 
     fn log_poses(&mut self) -> Result<(), LogError> {
         let t = self.sim.time();
+        for i in 0..self.sim.parts.len() {
+            let c = self.sim.part_com(i);
+            self.paths[i].push(c);
+        }
         self.log.poses(t, "world", &self.sim.body_poses())
     }
 

@@ -100,6 +100,13 @@ struct SimFence {
     handle: Option<rp::RigidBodyHandle>,
 }
 
+/// A kinematic disc robot.
+#[derive(Clone, Debug)]
+struct SimRobot {
+    radius: f64,
+    handle: rp::RigidBodyHandle,
+}
+
 struct SimPusher {
     name: String,
     polygon: Polygon,
@@ -113,6 +120,7 @@ pub struct SimWorld {
     pub parts: Vec<SimPart>,
     fences: Vec<SimFence>,
     pushers: Vec<SimPusher>,
+    robots: Vec<SimRobot>,
     conveyors: Vec<crate::scenario::ConveyorDef>,
     mu_table: f64,
     gravity: f64,
@@ -202,6 +210,7 @@ impl SimWorld {
             parts: Vec::new(),
             fences,
             pushers,
+            robots: Vec::new(),
             conveyors: world.conveyors.clone(),
             mu_table: world.table.friction,
             gravity: world.gravity,
@@ -381,6 +390,51 @@ impl SimWorld {
         b.set_linvel(vec_to_rapier(&v), true);
         b.set_angvel(omega, true);
         Ok(())
+    }
+
+    /// Adds a kinematic disc robot (velocity-driven) of `radius` at `centre`, with contact
+    /// `friction` (combine rule min). Returns its index.
+    pub fn add_robot(&mut self, centre: Point, radius: f64, friction: f64) -> usize {
+        let body = rp::RigidBodyBuilder::kinematic_velocity_based()
+            .translation(pt_to_rapier(&centre))
+            .build();
+        let h = self.phys.bodies.insert(body);
+        let col = rp::ColliderBuilder::ball(radius)
+            .friction(friction)
+            .friction_combine_rule(rp::CoefficientCombineRule::Min)
+            .build();
+        self.phys
+            .colliders
+            .insert_with_parent(col, h, &mut self.phys.bodies);
+        self.robots.push(SimRobot { radius, handle: h });
+        self.robots.len() - 1
+    }
+
+    /// Sets robot `i`'s velocity for the following steps.
+    pub fn set_robot_velocity(&mut self, i: usize, v: Vector) {
+        let h = self.robots[i].handle;
+        self.phys.bodies[h].set_linvel(vec_to_rapier(&v), true);
+    }
+
+    /// Centres of every robot, in the order added.
+    pub fn robot_centres(&self) -> Vec<Point> {
+        self.robots
+            .iter()
+            .map(|r| {
+                let t = self.phys.bodies[r.handle].translation();
+                Point::new(t.x, t.y)
+            })
+            .collect()
+    }
+
+    /// Radius of robot `i`.
+    pub fn robot_radius(&self, i: usize) -> f64 {
+        self.robots[i].radius
+    }
+
+    /// Number of robots.
+    pub fn robot_count(&self) -> usize {
+        self.robots.len()
     }
 
     /// Pushers' world polygons, with names, in world-file order.
