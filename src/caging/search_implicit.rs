@@ -157,9 +157,9 @@ pub(crate) fn search_implicit(poly: &Polygon, formulation: Formulation) -> (Vec<
     let mut parent = vec![0u8; total];
     let mut stack: Vec<usize> = Vec::new();
     let mut heap: BinaryHeap<Reverse<(u64, usize)>> = BinaryHeap::new();
-    for id in 0..total {
+    for (id, code) in parent.iter_mut().enumerate() {
         if g.is_initial(id) {
-            parent[id] = SOURCE;
+            *code = SOURCE;
             stack.push(id);
         }
     }
