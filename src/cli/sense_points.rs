@@ -1,15 +1,182 @@
-//! `tabletop sense points` (being built: see the module's issue).
+//! `tabletop sense points`: sample points that tell a set of poses apart
+//! (Jia & Erdmann 1994, §3: greedy region basis, robust sample points).
 
-use super::{CliError, Globals, Outcome, PartArgs};
-use clap::Args;
+use super::{AngleArg, CliError, Globals, Outcome, PartArgs, PoseArg};
+use crate::geometry::{Polygon, Pose};
+use crate::sensing::sampling::{plan_sampling, GreedyMethod, SamplingError, SamplingOptions};
+use clap::{Args, ValueEnum};
+use serde_json::{json, Value};
+use std::fmt::Write;
+
+/// Where the poses come from when `--pose` is not given.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum PosesFrom {
+    /// The part's stable poses in the fence corner (fences on y = 0 and x = 0).
+    Corner,
+}
 
 /// Arguments.
 #[derive(Debug, Args)]
 pub struct SensePointsArgs {
     #[command(flatten)]
     part: PartArgs,
+    /// A pose of the part, X,Y,THETA (repeat for each pose to tell apart).
+    #[arg(long = "pose", value_name = "X,Y,THETA", allow_hyphen_values = true)]
+    poses: Vec<PoseArg>,
+    /// Take the poses from an analysis instead of --pose.
+    #[arg(long, value_enum, conflicts_with = "poses")]
+    poses_from: Option<PosesFrom>,
+    /// Push angle β for `--poses-from corner` (radians or `deg`).
+    #[arg(long, default_value = "45deg", allow_hyphen_values = true)]
+    push_angle: AngleArg,
+    /// Every sample point is at least this far from every pose's boundary (world units).
+    #[arg(long, default_value_t = 0.0)]
+    clearance: f64,
+    /// Node budget of the exact minimum (branch and bound, at most 64 poses); 0 skips it.
+    #[arg(long, default_value_t = 200_000)]
+    exact_budget: u64,
+    /// Write a figure (the poses and points, and the subdivision) to this SVG file.
+    #[arg(long, value_name = "FILE")]
+    svg: Option<std::path::PathBuf>,
 }
 
-pub fn run(_a: &SensePointsArgs, _g: &Globals) -> Result<Outcome, CliError> {
-    Err(CliError::Internal("not built yet".into()))
+fn pose_json(p: &Pose) -> Value {
+    json!({"theta": p.theta, "x": p.x, "y": p.y})
+}
+
+pub fn run(a: &SensePointsArgs, _g: &Globals) -> Result<Outcome, CliError> {
+    let part = a.part.resolve()?;
+    let mut notes = Vec::new();
+    let poses: Vec<Pose> = match a.poses_from {
+        Some(PosesFrom::Corner) => {
+            let c = crate::feeding::corner_stable_poses(&part, a.push_angle.0)
+                .map_err(|e| CliError::Input(format!("--push-angle: {e}")))?;
+            // Congruent poses of a symmetric part cover the same region: keep the first of each.
+            let mut keep = Vec::new();
+            for (k, p) in c.poses.iter().enumerate() {
+                if p.congruent_to.iter().any(|&j| j < k) {
+                    notes.push(format!(
+                        "corner pose {k} is congruent to pose {} and is not listed separately",
+                        p.congruent_to[0]
+                    ));
+                } else {
+                    keep.push(p.pose);
+                }
+            }
+            keep
+        }
+        None => a.poses.iter().map(|p| p.0).collect(),
+    };
+    if poses.is_empty() {
+        return Err(CliError::Input(
+            "give the poses to tell apart with --pose X,Y,THETA (repeated) or --poses-from corner"
+                .into(),
+        ));
+    }
+    if let Some(k) = poses.iter().position(|p| !p.is_finite()) {
+        return Err(CliError::Input(format!("--pose {k}: not finite")));
+    }
+    let placed: Vec<Polygon> = poses.iter().map(|p| part.transformed(p)).collect();
+    let opts = SamplingOptions {
+        clearance: a.clearance,
+        method: GreedyMethod::Auto,
+        exact_budget: (a.exact_budget > 0).then_some(a.exact_budget),
+    };
+    let poses_json: Vec<Value> = poses.iter().map(pose_json).collect();
+    let report = match plan_sampling(&placed, &opts) {
+        Ok(r) => r,
+        Err(SamplingError::BadClearance(c)) => {
+            return Err(CliError::Input(format!(
+                "--clearance {c}: must be a finite number ≥ 0"
+            )))
+        }
+        Err(e @ SamplingError::Indistinguishable { first, second }) => {
+            let msg = e.to_string();
+            return Ok(Outcome {
+                json: json!({"error": msg, "indistinguishable": [first, second],
+                             "poses": poses_json, "points": []}),
+                text: format!("undecidable: {msg}"),
+                code: 1,
+            });
+        }
+        Err(
+            e @ SamplingError::NoBasisAtClearance {
+                largest,
+                first,
+                second,
+                ..
+            },
+        ) => {
+            let msg = e.to_string();
+            return Ok(Outcome {
+                json: json!({"error": msg, "largest_clearance": largest,
+                             "limiting_pair": [first, second], "poses": poses_json,
+                             "points": []}),
+                text: format!("undecidable: {msg}"),
+                code: 1,
+            });
+        }
+        Err(e @ SamplingError::Arrangement(_)) | Err(e @ SamplingError::Internal(_)) => {
+            return Err(CliError::Internal(e.to_string()))
+        }
+        Err(e @ SamplingError::NoPoses) => return Err(CliError::Input(e.to_string())),
+    };
+    let plan = &report.plan;
+    if let Some(path) = &a.svg {
+        let svg = crate::render::sampling::sampling_figure(
+            &placed,
+            &report,
+            a.poses_from == Some(PosesFrom::Corner),
+        );
+        std::fs::write(path, svg)
+            .map_err(|e| CliError::Input(format!("--svg {}: {e}", path.display())))?;
+    }
+    let points: Vec<Value> = plan.points.iter().map(|p| json!([p.x, p.y])).collect();
+    let json = json!({
+        "points": points,
+        "regions": report.regions,
+        "poses": poses_json,
+        "lower_bound": report.lower_bound,
+        "upper_bound": poses.len().saturating_sub(1),
+        "exact_minimum": report.exact_minimum,
+        "signatures": plan.signatures,
+        "point_clearance": plan.point_clearance,
+        "clearance": plan.clearance,
+        "faces": report.arrangement.faces().len(),
+        "method": format!("{:?}", report.method).to_lowercase(),
+        "notes": notes,
+    });
+    let mut text = String::new();
+    let _ = writeln!(
+        text,
+        "{} poses, {} regions: {} sample points (lower bound ⌈log₂ n⌉ = {}, exact minimum {})",
+        poses.len(),
+        report.regions,
+        plan.points.len(),
+        report.lower_bound,
+        report
+            .exact_minimum
+            .map_or("not computed".to_string(), |m| m.to_string())
+    );
+    for (k, p) in plan.points.iter().enumerate() {
+        let _ = writeln!(
+            text,
+            "  point {k}: ({:.6}, {:.6})  clearance {:.6}",
+            p.x, p.y, plan.point_clearance[k]
+        );
+    }
+    let _ = writeln!(text, "signatures (1 = pose covers the point):");
+    for (k, s) in plan.signatures.iter().enumerate() {
+        let bits: String = s.iter().map(|&b| if b { '1' } else { '0' }).collect();
+        let p = &poses[k];
+        let _ = writeln!(
+            text,
+            "  pose {k} ({:.4}, {:.4}, {:.4}): {bits}",
+            p.x, p.y, p.theta
+        );
+    }
+    for n in &notes {
+        let _ = writeln!(text, "note: {n}");
+    }
+    Ok(Outcome::ok(json, text))
 }

@@ -1,1 +1,0 @@
-//! Arrangements of polygons: the planar subdivision and each face's containing set.
