@@ -2,7 +2,7 @@
 //! header, expectation outcomes — read with the `mcap` crate's reader.
 
 use super::{CliError, Globals, Outcome};
-use crate::log::{summarize, LogSummary};
+use crate::log::{decode_all, nanos_to_seconds, summarize, DecodedMessage, LogSummary};
 use clap::Args;
 use serde_json::json;
 use std::fmt::Write as _;
@@ -28,18 +28,72 @@ Topics of a tabletop log:
 To look at a log, open it in Foxglove (app.foxglove.dev or the desktop app) or Lichtblick: \
 File > Open local file, then add a 3D panel (top-down view) and a Log panel for /events.
 
+--messages decodes every message as the regression suite does (any message that does not decode \
+is an error, exit 2) and prints it with its log time; --topic keeps one topic.
+
 Examples:
-  tabletop inspect logs/corner-drop.mcap
-  tabletop inspect logs/corner-drop.mcap --json | jq '.expectations[] | select(.passed | not)'")]
+  tabletop inspect logs/corner_drop.mcap
+  tabletop inspect logs/corner_drop.mcap --json | jq '.expectations[] | select(.passed | not)'
+  tabletop inspect logs/corner_drop.mcap --messages --topic /events")]
 pub struct InspectArgs {
     /// The MCAP log (for example logs/<scenario>.mcap).
     #[arg(value_name = "LOG")]
     pub log: std::path::PathBuf,
+    /// Also decode and print every message (protobuf through the foxglove schema types, JSON
+    /// with sorted keys), one a line; with --json, under `decoded`.
+    #[arg(long)]
+    pub messages: bool,
+    /// With --messages, only the messages on this topic (repeat for several).
+    #[arg(long, value_name = "TOPIC", requires = "messages")]
+    pub topic: Vec<String>,
 }
 
 pub fn run(a: &InspectArgs, _g: &Globals) -> Result<Outcome, CliError> {
     let s = summarize(&a.log).map_err(|e| CliError::Input(e.to_string()))?;
-    Ok(Outcome::ok(document(&s), text(&s)))
+    let mut doc = document(&s);
+    let mut text = text(&s);
+    if a.messages {
+        if let Some(t) = a
+            .topic
+            .iter()
+            .find(|t| !s.topics.iter().any(|k| &k.name == *t))
+        {
+            let known: Vec<&str> = s.topics.iter().map(|k| k.name.as_str()).collect();
+            return Err(CliError::Input(format!(
+                "--topic {t}: {} has no such topic (it has {})",
+                a.log.display(),
+                known.join(", ")
+            )));
+        }
+        let decoded: Vec<DecodedMessage> = decode_all(&a.log)
+            .map_err(|e| CliError::Input(e.to_string()))?
+            .into_iter()
+            .filter(|m| a.topic.is_empty() || a.topic.contains(&m.topic))
+            .collect();
+        text.push('\n');
+        for m in &decoded {
+            let _ = writeln!(
+                text,
+                "{:>14.9}  {}  {}",
+                nanos_to_seconds(m.log_time_ns),
+                m.topic,
+                m.text
+            );
+        }
+        doc["decoded"] = decoded
+            .iter()
+            .map(|m| {
+                json!({
+                    "topic": m.topic,
+                    "log_time": nanos_to_seconds(m.log_time_ns),
+                    "log_time_ns": m.log_time_ns,
+                    "schema": m.schema,
+                    "text": m.text,
+                })
+            })
+            .collect();
+    }
+    Ok(Outcome::ok(doc, text))
 }
 
 /// The JSON document (DESIGN.md: `topics: [{name, schema, messages}]`, `start`, `end`).
@@ -79,10 +133,12 @@ fn text(s: &LogSummary) -> String {
     let _ = writeln!(out, "  time span   {span}");
     let _ = writeln!(
         out,
-        "  messages    {} on {} topics, {} chunks\n",
+        "  messages    {} on {} topic{}, {} chunk{}\n",
         s.messages,
         s.topics.len(),
-        s.chunks
+        plural(s.topics.len() as u64),
+        s.chunks,
+        plural(u64::from(s.chunks))
     );
     let rows: Vec<[String; 4]> = s
         .topics
@@ -132,4 +188,12 @@ fn text(s: &LogSummary) -> String {
         }
     }
     out
+}
+
+fn plural(n: u64) -> &'static str {
+    if n == 1 {
+        ""
+    } else {
+        "s"
+    }
 }

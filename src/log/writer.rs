@@ -493,3 +493,84 @@ fn pose(p: &Pose) -> fg::Pose {
         }),
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use serde_json::json;
+
+    fn scratch(name: &str) -> PathBuf {
+        let dir = std::env::temp_dir()
+            .join(format!("tabletop-log-unit-{}", std::process::id()))
+            .join(name);
+        let _ = std::fs::remove_dir_all(&dir);
+        dir.join("log.mcap")
+    }
+
+    #[test]
+    fn topics_keep_one_encoding_and_one_schema() {
+        let path = scratch("topics");
+        let mut log = LogWriter::create(&path).unwrap();
+        log.event(0.0, Level::Info, "a", "b").unwrap();
+        let e = log.json(EVENTS_TOPIC, 0.0, &json!({})).unwrap_err();
+        assert!(matches!(e, LogError::Topic { .. }), "{e}");
+        assert!(e.to_string().contains("/events") && e.to_string().contains("foxglove.Log"));
+
+        let schema = json!({"type": "object"});
+        log.register_json("/cage", "tabletop.Cage", &schema)
+            .unwrap();
+        // Same registration again is harmless; a different one is refused.
+        log.register_json("/cage", "tabletop.Cage", &schema)
+            .unwrap();
+        let e = log
+            .register_json("/cage", "tabletop.Other", &schema)
+            .unwrap_err();
+        assert!(e.to_string().contains("tabletop.Cage"), "{e}");
+        let e = log
+            .register_json("/cage", "tabletop.Cage", &json!({"type": "array"}))
+            .unwrap_err();
+        assert!(matches!(e, LogError::Topic { .. }));
+        // An unregistered topic takes the permissive schema, and is then fixed.
+        log.json("/free", 0.0, &json!([1, 2])).unwrap();
+        assert!(log
+            .register_json("/free", "tabletop.Free", &schema)
+            .is_err());
+        assert!(log.json("", 0.0, &json!(1)).is_err());
+        log.finish().unwrap();
+    }
+
+    #[test]
+    fn bad_times_and_poses_name_what_is_wrong() {
+        let path = scratch("bad");
+        let mut log = LogWriter::create(&path).unwrap();
+        for t in [-0.5, f64::NAN, f64::INFINITY, 5e9] {
+            let e = log.scene(t, &[]).unwrap_err();
+            assert!(matches!(e, LogError::BadTime { .. }), "{e}");
+            assert!(e.to_string().starts_with(&path.display().to_string()));
+        }
+        let e = log
+            .poses(
+                1.0,
+                "world",
+                &[
+                    ("good".into(), Pose::new(0.0, 0.0, 0.0)),
+                    ("wild".into(), Pose::new(f64::NAN, 0.0, 0.0)),
+                ],
+            )
+            .unwrap_err();
+        assert!(e.to_string().contains("`wild`"), "{e}");
+        // Nothing was written by the refused calls.
+        let path = log.finish().unwrap();
+        let s = crate::log::summarize(&path).unwrap();
+        assert_eq!(s.messages, 0);
+        assert_eq!((s.start, s.end), (None, None));
+    }
+
+    #[test]
+    fn a_path_without_a_file_name_is_refused() {
+        assert!(matches!(
+            LogWriter::create(Path::new("/")),
+            Err(LogError::Malformed { .. })
+        ));
+    }
+}

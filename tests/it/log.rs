@@ -651,6 +651,28 @@ fn inspect_reports_topics_span_and_expectations() {
         "{text}"
     );
 
+    let dump = std::process::Command::new(env!("CARGO_BIN_EXE_tabletop"))
+        .args(["inspect", "--json", "--messages", "--topic", "/events"])
+        .arg(&path)
+        .output()
+        .unwrap();
+    assert_eq!(dump.status.code(), Some(0));
+    let doc: serde_json::Value = serde_json::from_slice(&dump.stdout).unwrap();
+    let decoded = doc["decoded"].as_array().unwrap();
+    assert_eq!(decoded.len(), 2);
+    assert_eq!(decoded[0]["log_time_ns"], 250_000_000);
+    assert!(decoded[1]["text"]
+        .as_str()
+        .unwrap()
+        .contains("l is not in the corner"));
+    let nope = std::process::Command::new(env!("CARGO_BIN_EXE_tabletop"))
+        .args(["inspect", "--messages", "--topic", "/nope"])
+        .arg(&path)
+        .output()
+        .unwrap();
+    assert_eq!(nope.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&nope.stderr).contains("/nope"));
+
     let bad = dir.join("truncated.mcap");
     std::fs::write(&bad, &std::fs::read(&path).unwrap()[..100]).unwrap();
     for p in [bad, dir.join("nothing-here.mcap")] {
