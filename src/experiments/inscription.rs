@@ -1,8 +1,200 @@
-//! Experiments of this area (see the module's `experiments()` list).
+//! Experiments of sensing by inscription: Tables 1, 2 and 3 of Jia & Erdmann 1994, §2.3.
 
-use super::ExperimentSpec;
+use super::{ExperimentError, ExperimentParams, ExperimentResult, ExperimentSpec};
+use crate::geometry::{ConvexPolygon, Pose};
+use crate::sensing::inscription::instances::{cone_of, supporting_half_planes, DataSource};
+use crate::sensing::inscription::{
+    embed_prepared, poses_from_cones_prepared, Cone, PreparedPart, Tolerance,
+};
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use serde_json::{json, Value};
 
 /// This area's experiments.
 pub fn experiments() -> Vec<ExperimentSpec> {
-    vec![]
+    vec![
+        ExperimentSpec {
+            name: "inscription-halfplanes",
+            about: "Jia & Erdmann 1994, Table 1: poses of a polygon embedded in three half-planes",
+            run: halfplanes,
+        },
+        ExperimentSpec {
+            name: "inscription-two-cones",
+            about: "Jia & Erdmann 1994, Table 2: poses of a polygon inscribed in two cones (--site-ratio, default 2)",
+            run: two_cones,
+        },
+        ExperimentSpec {
+            name: "inscription-many-cones",
+            about: "Jia & Erdmann 1994, Table 3: 3-10 cones, and two cones with sites 5 and 10 times farther",
+            run: many_cones,
+        },
+    ]
+}
+
+/// The paper's pose means, for the comparison column.
+const TABLE1: [f64; 7] = [5.5436, 5.7006, 7.242, 10.012, 7.84, 18.709, 4.537];
+const TABLE2: [f64; 7] = [1.036, 1.0117, 1.01, 1.0, 1.002, 1.003, 1.106];
+const TABLE3: [f64; 6] = [1.0056, 1.0, 1.0, 1.022, 1.1158, 1.1738];
+
+/// One table row: counts over `tests` instances.
+#[derive(Default)]
+struct Row {
+    vertices: Vec<usize>,
+    poses: Vec<usize>,
+}
+
+impl Row {
+    fn json(&self, label: &str, paper_mean: f64) -> Value {
+        let range = |v: &[usize]| {
+            format!(
+                "{}-{}",
+                v.iter().min().unwrap_or(&0),
+                v.iter().max().unwrap_or(&0)
+            )
+        };
+        let mean = |v: &[usize]| v.iter().sum::<usize>() as f64 / v.len().max(1) as f64;
+        json!({
+            "tests": self.poses.len(),
+            "data source": label,
+            "vertex range": range(&self.vertices),
+            "vertex mean": mean(&self.vertices),
+            "pose range": range(&self.poses),
+            "pose mean": mean(&self.poses),
+            "paper pose mean": paper_mean,
+        })
+    }
+}
+
+fn rng_for(p: &ExperimentParams, row: u64) -> ChaCha8Rng {
+    let mut r = ChaCha8Rng::seed_from_u64(p.seed);
+    r.set_stream(row);
+    r
+}
+
+fn internal(e: impl std::fmt::Display) -> ExperimentError {
+    ExperimentError::Internal(e.to_string())
+}
+
+/// Table 1 (§2.3): three supporting lines drawn with uniform normals.
+fn halfplanes(p: &ExperimentParams) -> Result<ExperimentResult, ExperimentError> {
+    let mut res = ExperimentResult::default();
+    for (i, src) in DataSource::ALL.iter().enumerate() {
+        let mut rng = rng_for(p, i as u64);
+        let mut row = Row::default();
+        for _ in 0..p.trials.unwrap_or(src.paper_tests()) {
+            let part = src.polygon(&mut rng);
+            let h = supporting_half_planes(&mut rng, &part);
+            let poses = embed_prepared(&PreparedPart::new(&part), &h).map_err(internal)?;
+            row.vertices.push(part.len());
+            row.poses.push(poses.len());
+        }
+        res.rows.push(row.json(src.label(), TABLE1[i]));
+    }
+    res.notes.push(
+        "Three supporting lines, each with a uniform outward normal (so through vertex p_i with \
+         probability (π − φ_i)/2π); draws with all three lines at one vertex are redrawn."
+            .into(),
+    );
+    Ok(res)
+}
+
+/// The poses of `part` (at the identity pose) seen from `m` sites drawn by `src` at `ratio`.
+pub(crate) fn cone_trial(
+    rng: &mut ChaCha8Rng,
+    src: DataSource,
+    part: &ConvexPolygon,
+    prepared: &PreparedPart,
+    m: usize,
+    ratio: f64,
+) -> Result<usize, ExperimentError> {
+    let mut cones: Vec<Cone> = Vec::with_capacity(m);
+    while cones.len() < m {
+        let s = src.site(rng, ratio);
+        let c = cone_of(part, &Pose::identity(), &s)
+            .ok_or_else(|| internal("a site outside the bounding square sees no cone"))?;
+        if cones.iter().all(|d| d.apex != c.apex) {
+            cones.push(c);
+        }
+    }
+    let poses =
+        poses_from_cones_prepared(prepared, &cones, &Tolerance::exact()).map_err(internal)?;
+    if poses.is_empty() {
+        return Err(internal("the true pose was not found"));
+    }
+    Ok(poses.len())
+}
+
+fn cone_row(
+    p: &ExperimentParams,
+    row_id: u64,
+    src: DataSource,
+    cones: std::ops::RangeInclusive<usize>,
+    ratio: f64,
+) -> Result<Row, ExperimentError> {
+    let mut rng = rng_for(p, row_id);
+    let mut row = Row::default();
+    for _ in 0..p.trials.unwrap_or(src.paper_tests()) {
+        let part = src.polygon(&mut rng);
+        let prepared = PreparedPart::new(&part);
+        let m = rng.random_range(cones.clone());
+        row.vertices.push(part.len());
+        row.poses
+            .push(cone_trial(&mut rng, src, &part, &prepared, m, ratio)?);
+    }
+    Ok(row)
+}
+
+/// Table 2 (§2.3): two cones, sites between the bounding square (circle) and one `site_ratio`
+/// times larger.
+fn two_cones(p: &ExperimentParams) -> Result<ExperimentResult, ExperimentError> {
+    let ratio = p.site_ratio.unwrap_or(2.0);
+    if ratio <= 1.0 {
+        return Err(ExperimentError::Input(format!(
+            "--site-ratio {ratio}: must be greater than 1"
+        )));
+    }
+    let mut res = ExperimentResult::default();
+    for (i, src) in DataSource::ALL.iter().enumerate() {
+        let row = cone_row(p, 100 + i as u64, *src, 2..=2, ratio)?;
+        let paper = if ratio == 2.0 { TABLE2[i] } else { f64::NAN };
+        let mut v = row.json(src.label(), paper);
+        if ratio != 2.0 {
+            v["paper pose mean"] = Value::Null;
+        }
+        res.rows.push(v);
+    }
+    res.notes.push(format!(
+        "Two cones with distinct apexes drawn uniformly between the polygon's bounding square \
+         (circle) and one {ratio} times larger; the paper's Table 2 uses 2 (its \"ratio 1/2\")."
+    ));
+    Ok(res)
+}
+
+/// Table 3 (§2.3): 3–10 cones on four sources; then "10 sq." with two cones at site ratios 5
+/// and 10.
+fn many_cones(p: &ExperimentParams) -> Result<ExperimentResult, ExperimentError> {
+    let mut res = ExperimentResult::default();
+    let groups = [
+        (DataSource::Square10, 3..=10, 2.0),
+        (DataSource::Square100, 3..=10, 2.0),
+        (DataSource::Square1000, 3..=10, 2.0),
+        (DataSource::CircularMarch, 3..=10, 2.0),
+        (DataSource::Square10, 2..=2, 5.0),
+        (DataSource::Square10, 2..=2, 10.0),
+    ];
+    for (i, (src, m, ratio)) in groups.into_iter().enumerate() {
+        let row = cone_row(p, 200 + i as u64, src, m.clone(), ratio)?;
+        let label = if *m.start() == 2 {
+            format!("{} (2 cones, ratio {ratio})", src.label())
+        } else {
+            format!("{} (3-10 cones)", src.label())
+        };
+        res.rows.push(row.json(&label, TABLE3[i]));
+    }
+    res.notes.push(
+        "Rows 1-4: a uniform number of cones in 3..=10, sites at ratio 2; rows 5-6: two cones \
+         with sites between the bounding square and one 5 (10) times larger."
+            .into(),
+    );
+    Ok(res)
 }

@@ -1,7 +1,10 @@
 //! SVG pictures of worlds, runs and results. Each area draws its figures in its own file on top
 //! of the small [`Svg`] builder.
 
+pub mod inscription;
 pub mod sampling;
+pub mod caging;
 mod svg;
+pub mod world;
 
 pub use svg::{Style, Svg};
