@@ -2,10 +2,23 @@
 //! and [`decode_all`] read them back through the `mcap` crate's reader, independently of the
 //! writer.
 //!
-//! Topics: `/scene` (`foxglove.SceneUpdate`), `/poses` (`foxglove.PosesInFrame`), `/tf`
-//! (`foxglove.FrameTransforms`), `/events` (`foxglove.Log`), and JSON-schema topics for readings
-//! and decisions, among them `/expectations` (`tabletop.Expectation`). Logs open in Foxglove and
-//! Lichtblick with no set-up.
+//! | topic | schema | what |
+//! | --- | --- | --- |
+//! | `/scene` | `foxglove.SceneUpdate` | parts, fences, robots, sensor rays ([`SceneEntity`]) |
+//! | `/poses` | `foxglove.PosesInFrame` | part poses in the `world` frame |
+//! | `/tf` | `foxglove.FrameTransforms` | one frame per part, child of `world` |
+//! | `/events` | `foxglove.Log` | timeline steps, faults, verdicts ([`Level`]) |
+//! | `/expectations` | `tabletop.Expectation` (JSON) | [`Expectation`] outcomes |
+//! | `/sensors/*`, `/estimates`, `/cage`, `/settle` | JSON schemas | readings and decisions |
+//!
+//! Protobuf schemas carry the foxglove crate's encoded `FileDescriptorSet`, so Foxglove and
+//! Lichtblick open a log with no set-up (File > Open local file). Guarantees:
+//! - log and publish times are simulation times in nanoseconds ([`seconds_to_nanos`]);
+//! - a log appears at its final path only once complete (summary, statistics, chunk and message
+//!   indexes; lz4 chunks);
+//! - the same calls give the same bytes: no wall clock, a fixed header library ([`LIBRARY`]),
+//!   channels in order of first use. Unlike the foxglove crate's own MCAP writer (which stamps
+//!   its library name and the wall clock), we write through the `mcap` crate directly.
 
 mod decode;
 mod error;

@@ -12,6 +12,7 @@ use std::collections::BTreeMap;
 use std::fs::File;
 use std::io::BufWriter;
 use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicU64, Ordering};
 
 /// The topic of scene updates (`foxglove.SceneUpdate`).
 pub const SCENE_TOPIC: &str = "/scene";
@@ -28,7 +29,7 @@ pub const LIBRARY: &str = concat!("tabletop ", env!("CARGO_PKG_VERSION"));
 
 /// Writes one MCAP log of a run (DESIGN.md, "MCAP").
 ///
-/// Messages go to a temporary file `.<name>.partial` beside the final path; [`finish`]
+/// Messages go to a temporary file `.<name>.<pid>-<k>.partial` beside the final path; [`finish`]
 /// writes the summary (schemas, channels, statistics, chunk indexes; message indexes follow
 /// each chunk) and renames the file into place, so the final path only ever holds a complete
 /// log. A writer dropped without `finish`, or [`abort`]ed, removes its temporary file and
@@ -87,15 +88,21 @@ struct Channel {
 
 impl LogWriter {
     /// Starts a log that will appear at `final_path` when [`finish`](LogWriter::finish)ed.
-    /// Creates the parent directory if needed, and overwrites a stale temporary file.
+    /// Creates the parent directory if needed. An existing file at `final_path` stays as it is
+    /// until the new log replaces it.
     pub fn create(final_path: &Path) -> Result<LogWriter, LogError> {
         let name = final_path.file_name().ok_or_else(|| LogError::Malformed {
             path: final_path.to_path_buf(),
             problem: "a log path must end in a file name".into(),
         })?;
+        // Unique per writer (process id and a process-wide count), so two runs writing the same
+        // log at once cannot interleave in one temporary file; the renames are atomic and the
+        // last one wins with a complete log. The name never reaches the log's contents.
+        static WRITERS: AtomicU64 = AtomicU64::new(0);
+        let k = WRITERS.fetch_add(1, Ordering::Relaxed);
         let mut temp_name = std::ffi::OsString::from(".");
         temp_name.push(name);
-        temp_name.push(".partial");
+        temp_name.push(format!(".{}-{k}.partial", std::process::id()));
         let temp_path = final_path.with_file_name(temp_name);
         if let Some(dir) = final_path.parent().filter(|d| !d.as_os_str().is_empty()) {
             std::fs::create_dir_all(dir).map_err(|source| LogError::Io {

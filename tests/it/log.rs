@@ -541,6 +541,23 @@ fn the_final_path_appears_only_when_finished() {
     log.abort();
     assert!(!t.exists() && !other.exists());
 
+    // Two writers of the same log at once: separate temporary files, and the final file is
+    // one complete log (the last to finish).
+    let shared = dir.join("shared.mcap");
+    let mut first = LogWriter::create(&shared).unwrap();
+    let mut second = LogWriter::create(&shared).unwrap();
+    assert_ne!(first.temp_path(), second.temp_path());
+    first.event(0.0, Level::Info, "who", "first").unwrap();
+    second.event(0.0, Level::Info, "who", "second").unwrap();
+    second
+        .event(1.0, Level::Info, "who", "second again")
+        .unwrap();
+    second.finish().unwrap();
+    first.finish().unwrap();
+    let d = decode_all(&shared).unwrap();
+    assert_eq!(d.len(), 1);
+    assert!(d[0].text.contains("\"first\""));
+
     // A failed write leaves the writer usable for finish; the log stays complete.
     let failing = dir.join("failing.mcap");
     let mut log = LogWriter::create(&failing).unwrap();
