@@ -71,6 +71,13 @@ impl Pose {
     }
 }
 
+impl std::fmt::Display for Pose {
+    /// `(x, y, θ°)`, with θ in degrees for people.
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "({}, {}, {}°)", self.x, self.y, self.theta.to_degrees())
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -104,12 +104,12 @@ pub fn build_world(sc: &Scenario) -> Result<SimWorld, RunError> {
     };
     let mut sim = SimWorld::new(&sc.world, sc.timestep).map_err(|e| input(0, e.to_string()))?;
     let mut rng = ChaCha8Rng::seed_from_u64(sc.seed);
-    for p in &sc.placements {
+    for (i, p) in sc.placements.iter().enumerate() {
         let def = sc.world.part(&p.part).expect("validated on load");
         match &p.pose {
             PoseSpec::Fixed(pose) => {
                 sim.add_part(&p.name, def, *pose)
-                    .map_err(|e| input(p.line, format!("place `{}`: {e}", p.name)))?;
+                    .map_err(|e| input(p.line, format!("key `place[{i}]`: {e}")))?;
             }
             PoseSpec::Random { x, y, theta } => {
                 let mut last = None;
@@ -125,7 +125,7 @@ pub fn build_world(sc: &Scenario) -> Result<SimWorld, RunError> {
                             break;
                         }
                         Err(e @ SimError::Overlap { .. }) => last = Some(e),
-                        Err(e) => return Err(input(p.line, format!("place `{}`: {e}", p.name))),
+                        Err(e) => return Err(input(p.line, format!("key `place[{i}]`: {e}"))),
                     }
                 }
                 if let Some(e) = last {

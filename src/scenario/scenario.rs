@@ -430,13 +430,13 @@ pub fn scenario_from_source(src: &Source) -> Result<Scenario, FileError> {
         None => 4,
     };
     let mut placements: Vec<Placement> = Vec::new();
-    for p in &f.place {
+    for (i, p) in f.place.iter().enumerate() {
         let part = p.part.get_ref().clone();
         if world.part(&part).is_none() {
             return Err(src.error(
                 p.part.span(),
                 format!(
-                    "key `place.part`: world `{}` has no part `{part}`",
+                    "key `place[{i}].part`: world `{}` has no part `{part}`",
                     world.name
                 ),
             ));
@@ -450,7 +450,7 @@ pub fn scenario_from_source(src: &Source) -> Result<Scenario, FileError> {
             return Err(src.error(
                 span,
                 format!(
-                    "key `place.name`: `{name}` is placed twice; give each copy a distinct `name`"
+                    "key `place[{i}].name`: `{name}` is placed twice; give each copy a distinct `name`"
                 ),
             ));
         }
@@ -465,7 +465,7 @@ pub fn scenario_from_source(src: &Source) -> Result<Scenario, FileError> {
                 {
                     return Err(src.error(
                         r.span(),
-                        "key `place.random`: each range must be [low, high] with finite low ≤ high",
+                        format!("key `place[{i}].random`: each range must be [low, high] with finite low ≤ high"),
                     ));
                 }
                 PoseSpec::Random {
@@ -477,7 +477,7 @@ pub fn scenario_from_source(src: &Source) -> Result<Scenario, FileError> {
             _ => {
                 return Err(src.error(
                     p.part.span(),
-                    "key `place`: give exactly one of `pose` or `random`",
+                    format!("key `place[{i}]`: give exactly one of `pose` or `random`"),
                 ))
             }
         };

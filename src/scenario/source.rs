@@ -121,23 +121,51 @@ impl Source {
 
     /// Parses the text as `T`, with `deny_unknown_fields` types; errors name the key path.
     pub fn parse<T: DeserializeOwned>(&self) -> Result<T, FileError> {
-        let de = toml::Deserializer::parse(&self.text).map_err(|e| self.toml_error(&e, None))?;
+        let de = toml::Deserializer::parse(&self.text).map_err(|e| {
+            let key = e.span().and_then(|s| self.key_near(s.start));
+            self.toml_error(&e, key.map(|k| format!("near key `{k}`")))
+        })?;
         serde_path_to_error::deserialize(de).map_err(|e| {
-            let path = e.path().to_string();
-            self.toml_error(e.inner(), Some(path))
+            let path = e
+                .path()
+                .to_string()
+                .replace(".$__serde_spanned_private_value", "");
+            self.toml_error(e.inner(), Some(format!("key `{path}`")))
         })
     }
 
     fn toml_error(&self, e: &toml::de::Error, key: Option<String>) -> FileError {
         let msg = e.message().trim().replace('\n', " ");
         let msg = match key {
-            Some(k) if k != "." && !k.is_empty() => format!("key `{k}`: {msg}"),
+            Some(k) if k != "key `.`" && !k.is_empty() => format!("{k}: {msg}"),
             _ => msg,
         };
         match e.span() {
             Some(span) => self.error(span, msg),
             None => self.file_error(msg),
         }
+    }
+}
+
+impl Source {
+    /// The key of the `key = value` line at or above byte `offset` (for syntax errors, which
+    /// carry no key path).
+    fn key_near(&self, offset: usize) -> Option<String> {
+        let (line, _) = self.line_col(offset);
+        let lines: Vec<&str> = self.text.lines().collect();
+        for l in (0..line.min(lines.len())).rev().take(50) {
+            let t = lines[l].trim_start();
+            if let Some((k, _)) = t.split_once('=') {
+                let k = k.trim();
+                if !k.is_empty()
+                    && k.chars()
+                        .all(|c| c.is_alphanumeric() || "_-.\"".contains(c))
+                {
+                    return Some(k.to_string());
+                }
+            }
+        }
+        None
     }
 }
 

@@ -426,74 +426,86 @@ pub fn world_from_source(src: &Source) -> Result<World, FileError> {
             TableDef { friction, bounds }
         }
     };
-    for p in &f.part {
-        let name = unique(&p.name, "part")?;
-        let polygon = polygon_from(src, &p.vertices, &format!("part `{name}`"), &mut warnings)?;
+    for (i, p) in f.part.iter().enumerate() {
+        let name = unique(&p.name, &format!("part[{i}]"))?;
+        let polygon = polygon_from(
+            src,
+            &p.vertices,
+            &format!("part `{name}`"),
+            &format!("part[{i}].vertices"),
+            &mut warnings,
+        )?;
         parts.push(PartDef {
             name,
             polygon,
-            density: opt_positive(src, &p.density, "part.density", 1e-3)?,
-            friction: opt_nonneg(src, &p.friction, "part.friction", 0.0)?,
-            restitution: opt_nonneg(src, &p.restitution, "part.restitution", 0.0)?,
+            density: opt_positive(src, &p.density, &format!("part[{i}].density"), 1e-3)?,
+            friction: opt_nonneg(src, &p.friction, &format!("part[{i}].friction"), 0.0)?,
+            restitution: opt_nonneg(src, &p.restitution, &format!("part[{i}].restitution"), 0.0)?,
         });
     }
     let mut fences = Vec::new();
-    for fe in &f.fence {
-        let name = unique(&fe.name, "fence")?;
-        let from = finite_pt(src, &fe.from, "fence.from")?;
-        let to = finite_pt(src, &fe.to, "fence.to")?;
+    for (i, fe) in f.fence.iter().enumerate() {
+        let name = unique(&fe.name, &format!("fence[{i}]"))?;
+        let from = finite_pt(src, &fe.from, &format!("fence[{i}].from"))?;
+        let to = finite_pt(src, &fe.to, &format!("fence[{i}].to"))?;
         if from == to {
             return Err(src.error(
                 fe.to.span(),
-                format!("key `fence.to`: fence `{name}` has zero length"),
+                format!("key `fence[{i}].to`: fence `{name}` has zero length"),
             ));
         }
         fences.push(FenceDef {
             name,
             from,
             to,
-            friction: opt_nonneg(src, &fe.friction, "fence.friction", 0.0)?,
-            combine: combine(src, &fe.combine, "fence.combine")?,
-            thickness: opt_positive(src, &fe.thickness, "fence.thickness", 5.0)?,
+            friction: opt_nonneg(src, &fe.friction, &format!("fence[{i}].friction"), 0.0)?,
+            combine: combine(src, &fe.combine, &format!("fence[{i}].combine"))?,
+            thickness: opt_positive(src, &fe.thickness, &format!("fence[{i}].thickness"), 5.0)?,
             movable: fe.movable,
         });
     }
     let mut pushers = Vec::new();
-    for p in &f.pusher {
-        let name = unique(&p.name, "pusher")?;
-        let polygon = polygon_from(src, &p.vertices, &format!("pusher `{name}`"), &mut warnings)?;
+    for (i, p) in f.pusher.iter().enumerate() {
+        let name = unique(&p.name, &format!("pusher[{i}]"))?;
+        let polygon = polygon_from(
+            src,
+            &p.vertices,
+            &format!("pusher `{name}`"),
+            &format!("pusher[{i}].vertices"),
+            &mut warnings,
+        )?;
         if let Some(&v) = polygon.reflex_vertices().first() {
             return Err(src.error(
                 p.vertices.span(),
-                format!("key `pusher.vertices`: pusher `{name}` must be convex; vertex {v} (stored order) is reflex"),
+                format!("key `pusher[{i}].vertices`: pusher `{name}` must be convex; vertex {v} (stored order) is reflex"),
             ));
         }
         let pose = match &p.pose {
-            Some(s) => finite_pose(src, s, "pusher.pose")?,
+            Some(s) => finite_pose(src, s, &format!("pusher[{i}].pose"))?,
             None => Pose::identity(),
         };
         pushers.push(PusherDef {
             name,
             polygon,
             pose,
-            friction: opt_nonneg(src, &p.friction, "pusher.friction", 0.0)?,
-            combine: combine(src, &p.combine, "pusher.combine")?,
+            friction: opt_nonneg(src, &p.friction, &format!("pusher[{i}].friction"), 0.0)?,
+            combine: combine(src, &p.combine, &format!("pusher[{i}].combine"))?,
         });
     }
     let mut conveyors = Vec::new();
-    for c in &f.conveyor {
-        let name = unique(&c.name, "conveyor")?;
+    for (i, c) in f.conveyor.iter().enumerate() {
+        let name = unique(&c.name, &format!("conveyor[{i}]"))?;
         let (min, max) = (
-            finite_pt(src, &c.min, "conveyor.min")?,
-            finite_pt(src, &c.max, "conveyor.max")?,
+            finite_pt(src, &c.min, &format!("conveyor[{i}].min"))?,
+            finite_pt(src, &c.max, &format!("conveyor[{i}].max"))?,
         );
         if !(min.x < max.x && min.y < max.y) {
             return Err(src.error(
                 c.max.span(),
-                "key `conveyor.max`: must exceed conveyor.min in x and y",
+                format!("key `conveyor[{i}].max`: must exceed conveyor.min in x and y"),
             ));
         }
-        let v = finite_pt(src, &c.velocity, "conveyor.velocity")?;
+        let v = finite_pt(src, &c.velocity, &format!("conveyor[{i}].velocity"))?;
         conveyors.push(ConveyorDef {
             name,
             min,
@@ -502,39 +514,39 @@ pub fn world_from_source(src: &Source) -> Result<World, FileError> {
         });
     }
     let mut cone_sensors = Vec::new();
-    for c in &f.cone_sensor {
-        let name = unique(&c.name, "cone_sensor")?;
+    for (i, c) in f.cone_sensor.iter().enumerate() {
+        let name = unique(&c.name, &format!("cone_sensor[{i}]"))?;
         let noise = match &c.noise {
             Some(n) => {
                 let v = n.get_ref().0;
                 if !(v.is_finite() && v >= 0.0) {
                     return Err(src.error(
                         n.span(),
-                        "key `cone_sensor.noise`: must be a finite angle ≥ 0",
+                        format!("key `cone_sensor[{i}].noise`: must be a finite angle ≥ 0"),
                     ));
                 }
                 v
             }
             None => 0.0,
         };
-        let site = finite_pt(src, &c.site, "cone_sensor.site")?;
+        let site = finite_pt(src, &c.site, &format!("cone_sensor[{i}].site"))?;
         cone_sensors.push(ConeSensorDef { name, site, noise });
     }
     let mut detectors = Vec::new();
-    for d in &f.detector {
-        let name = unique(&d.name, "detector")?;
+    for (i, d) in f.detector.iter().enumerate() {
+        let name = unique(&d.name, &format!("detector[{i}]"))?;
         detectors.push(DetectorDef {
             name,
-            at: finite_pt(src, &d.at, "detector.at")?,
+            at: finite_pt(src, &d.at, &format!("detector[{i}].at"))?,
         });
     }
     let mut probes = Vec::new();
-    for p in &f.probe {
-        let name = unique(&p.name, "probe")?;
+    for (i, p) in f.probe.iter().enumerate() {
+        let name = unique(&p.name, &format!("probe[{i}]"))?;
         probes.push(ProbeDef {
             name,
-            home: finite_pt(src, &p.home, "probe.home")?,
-            noise: opt_nonneg(src, &p.noise, "probe.noise", 0.0)?,
+            home: finite_pt(src, &p.home, &format!("probe[{i}].home"))?,
+            noise: opt_nonneg(src, &p.noise, &format!("probe[{i}].noise"), 0.0)?,
         });
     }
     let robots = match &f.robots {
@@ -576,6 +588,7 @@ pub(crate) fn polygon_from(
     src: &Source,
     vs: &Spanned<Vec<Pt>>,
     what: &str,
+    key: &str,
     warnings: &mut Vec<String>,
 ) -> Result<Polygon, FileError> {
     let pts: Vec<Point> = vs.get_ref().iter().map(point).collect();
@@ -591,23 +604,27 @@ pub(crate) fn polygon_from(
                 let crate::geometry::PolygonWarning::CollinearDropped { vertex } = w;
                 let (l, c) = src.line_col(at(vertex).start);
                 warnings.push(format!(
-                    "{}:{l}:{c}: key `vertices`: {what}: {w}",
+                    "{}:{l}:{c}: key `{key}[{vertex}]`: {what}: {w}",
                     src.path.display()
                 ));
             }
             Ok(p)
         }
         Err(e) => {
-            let span = match &e {
+            let vertex = match &e {
                 PolygonError::NonFinite { vertex }
                 | PolygonError::OutOfRange { vertex }
                 | PolygonError::Repeated { vertex, .. }
                 | PolygonError::ZeroArea { vertex }
-                | PolygonError::Reflex { vertex } => at(*vertex),
-                PolygonError::SelfIntersection { edge_b, .. } => at(*edge_b),
-                PolygonError::TooFew { .. } => vs.span(),
+                | PolygonError::Reflex { vertex } => Some(*vertex),
+                PolygonError::SelfIntersection { edge_b, .. } => Some(*edge_b),
+                PolygonError::TooFew { .. } => None,
             };
-            Err(src.error(span, format!("key `vertices`: {what}: {e}")))
+            let (span, k) = match vertex {
+                Some(v) => (at(v), format!("{key}[{v}]")),
+                None => (vs.span(), key.to_string()),
+            };
+            Err(src.error(span, format!("key `{k}`: {what}: {e}")))
         }
     }
 }

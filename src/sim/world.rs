@@ -17,7 +17,7 @@ pub enum SimError {
     #[error("a part named `{0}` is already placed")]
     DuplicatePart(String),
     /// A placed part overlaps a fence or another part.
-    #[error("part `{part}` placed at {pose:?} overlaps {other}")]
+    #[error("part `{part}` placed at {pose} overlaps {other}")]
     Overlap {
         /// The part being placed.
         part: String,
