@@ -1,8 +1,10 @@
 //! Experiments of sensing by inscription: Tables 1, 2 and 3 of Jia & Erdmann 1994, §2.3.
 
 use super::{ExperimentError, ExperimentParams, ExperimentResult, ExperimentSpec};
-use crate::geometry::{ConvexPolygon, Pose};
-use crate::sensing::inscription::instances::{cone_of, supporting_half_planes, DataSource};
+use crate::geometry::{angle_diff, ConvexPolygon, Pose, Vector};
+use crate::sensing::inscription::instances::{
+    cone_of, random_pose, supporting_half_planes, DataSource,
+};
 use crate::sensing::inscription::{
     embed_prepared, poses_from_cones_prepared, Cone, PreparedPart, Tolerance,
 };
@@ -27,6 +29,11 @@ pub fn experiments() -> Vec<ExperimentSpec> {
             name: "inscription-many-cones",
             about: "Jia & Erdmann 1994, Table 3: 3-10 cones, and two cones with sites 5 and 10 times farther",
             run: many_cones,
+        },
+        ExperimentSpec {
+            name: "inscription-noise",
+            about: "Jia & Erdmann 1994, §4: two noisy cones (Gaussian ray noise), pose errors and tolerance coverage",
+            run: noise,
         },
     ]
 }
@@ -197,4 +204,93 @@ fn many_cones(p: &ExperimentParams) -> Result<ExperimentResult, ExperimentError>
             .into(),
     );
     Ok(res)
+}
+
+/// §4 robustness: two cones whose rays carry Gaussian angular noise. For each noise level, the
+/// share of trials whose true pose lies in the tolerance box of a returned pose, the number of
+/// poses, and quantiles of the error of the returned pose nearest the truth.
+fn noise(p: &ExperimentParams) -> Result<ExperimentResult, ExperimentError> {
+    use rand_distr::{Distribution, Normal};
+    let ratio = p.site_ratio.unwrap_or(2.0);
+    let trials = p.trials.unwrap_or(1000);
+    let mut res = ExperimentResult::default();
+    let sources = [
+        DataSource::Square10,
+        DataSource::Circle10,
+        DataSource::CircularMarch,
+    ];
+    for (row_id, deg) in [0.01f64, 0.1, 0.5].into_iter().enumerate() {
+        let sigma = deg.to_radians();
+        let normal = Normal::new(0.0, sigma).map_err(internal)?;
+        let mut rng = rng_for(p, 300 + row_id as u64);
+        let (mut hits, mut poses, mut found) = (0usize, 0usize, 0usize);
+        let (mut eth, mut exy, mut tth) = (Vec::new(), Vec::new(), Vec::new());
+        for t in 0..trials {
+            let src = sources[t % sources.len()];
+            let part = src.polygon(&mut rng);
+            let truth = random_pose(&mut rng, 3.0);
+            let mut cones = Vec::new();
+            while cones.len() < 2 {
+                let s = truth.apply(&src.site(&mut rng, ratio));
+                let Some(mut c) = cone_of(&part, &truth, &s) else {
+                    continue;
+                };
+                c.left = turn(&c.left, normal.sample(&mut rng));
+                c.right = turn(&c.right, normal.sample(&mut rng));
+                cones.push(c);
+            }
+            let out = crate::sensing::inscription::poses_from_cones(
+                &part,
+                &cones,
+                &Tolerance::angular(sigma),
+            )
+            .map_err(internal)?;
+            poses += out.len();
+            hits += usize::from(out.iter().any(|c| c.contains(&truth)));
+            let size = part.radius_about_centroid();
+            let nearest = out.iter().min_by(|a, b| {
+                let d = |c: &crate::sensing::inscription::PoseCandidate| {
+                    angle_diff(c.pose.theta, truth.theta).abs()
+                        + (c.pose.x - truth.x).hypot(c.pose.y - truth.y) / size
+                };
+                d(a).total_cmp(&d(b))
+            });
+            if let Some(c) = nearest {
+                found += 1;
+                eth.push(angle_diff(c.pose.theta, truth.theta).abs().to_degrees());
+                exy.push((c.pose.x - truth.x).hypot(c.pose.y - truth.y) / size);
+                tth.push(c.tolerance.theta.to_degrees());
+            }
+        }
+        let q = |v: &mut Vec<f64>, f: f64| {
+            v.sort_by(f64::total_cmp);
+            if v.is_empty() {
+                return f64::NAN;
+            }
+            v[((v.len() - 1) as f64 * f).round() as usize]
+        };
+        res.rows.push(json!({
+            "noise (deg)": deg,
+            "trials": trials,
+            "true pose within tolerance": hits as f64 / trials as f64,
+            "pose mean": poses as f64 / trials as f64,
+            "theta error median (deg)": q(&mut eth, 0.5),
+            "theta error p99 (deg)": q(&mut eth, 0.99),
+            "position error median (/size)": q(&mut exy, 0.5),
+            "position error p99 (/size)": q(&mut exy, 0.99),
+            "theta tolerance median (deg)": q(&mut tth, 0.5),
+            "trials with a pose": found,
+        }));
+    }
+    res.notes.push(format!(
+        "Sources 10 sq., 10 cir., cir. mar. in turn; a random pose; two sites at ratio {ratio}; \
+         each ray turned by Gaussian noise about its apex. Errors are those of the returned pose \
+         nearest the truth; positions in units of the part's radius about its centroid."
+    ));
+    Ok(res)
+}
+
+fn turn(v: &Vector, a: f64) -> Vector {
+    let (s, c) = a.sin_cos();
+    Vector::new(c * v.x - s * v.y, s * v.x + c * v.y)
 }

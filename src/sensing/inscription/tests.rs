@@ -80,11 +80,13 @@ fn scale_of(part: &ConvexPolygon, cones: &[Cone]) -> f64 {
 
 /// Independent counter of two-cone poses: a dense orientation sweep. At each θ the translation
 /// is solved from cone 1's two support equations (brute-force support, a 2×2 solve), and the
-/// residual of the remaining lines is measured; local minima of its norm are refined by golden
-/// section and counted when they reach zero. Shares no code with the solver.
+/// residuals of the remaining lines are measured. Roots are bracketed two ways: sign changes of
+/// the first residual (refined by bisection; this catches steep crossings) and grid minima of
+/// the residual norm (refined by golden section; this catches tangential roots); a refined
+/// point counts when every residual vanishes there. Shares no code with the solver.
 fn sweep_count(part: &ConvexPolygon, first: &Cone, rest: &[HalfPlane], scale: f64) -> usize {
     let [hl, hr] = first.half_planes();
-    let resid = |theta: f64| -> f64 {
+    let resid_vec = |theta: f64| -> Vec<f64> {
         let rot = Pose::new(0.0, 0.0, theta);
         let pl = hl.offset - brute_support(part, &rot, &hl.normal);
         let pr = hr.offset - brute_support(part, &rot, &hr.normal);
@@ -94,15 +96,46 @@ fn sweep_count(part: &ConvexPolygon, first: &Cone, rest: &[HalfPlane], scale: f6
         let ty = (-b.x * pl + a.x * pr) / det;
         let p = Pose::new(tx, ty, theta);
         rest.iter()
-            .map(|h| (brute_support(part, &p, &h.normal) - h.offset).powi(2))
-            .sum::<f64>()
-            .sqrt()
+            .map(|h| brute_support(part, &p, &h.normal) - h.offset)
+            .collect()
     };
+    let resid = |theta: f64| resid_vec(theta).iter().map(|r| r * r).sum::<f64>().sqrt();
     let n = 6000;
     let step = std::f64::consts::TAU / n as f64;
-    let f: Vec<f64> = (0..n).map(|i| resid(i as f64 * step)).collect();
+    let vals: Vec<Vec<f64>> = (0..n).map(|i| resid_vec(i as f64 * step)).collect();
+    let f: Vec<f64> = vals
+        .iter()
+        .map(|v| v.iter().map(|r| r * r).sum::<f64>().sqrt())
+        .collect();
     let mut roots: Vec<f64> = Vec::new();
+    let mut add = |x: f64, roots: &mut Vec<f64>| {
+        if resid(x) <= 1e-7 * scale {
+            let x = crate::geometry::wrap_angle(x);
+            if !roots
+                .iter()
+                .any(|r| crate::geometry::angle_diff(*r, x).abs() < 1e-6)
+            {
+                roots.push(x);
+            }
+        }
+    };
     for i in 0..n {
+        // Sign change of the first residual in [θ_i, θ_{i+1}].
+        let (r0, r1) = (vals[i][0], vals[(i + 1) % n][0]);
+        if r0 == 0.0 {
+            add(i as f64 * step, &mut roots);
+        } else if r0 * r1 < 0.0 {
+            let (mut lo, mut hi) = (i as f64 * step, (i + 1) as f64 * step);
+            for _ in 0..100 {
+                let mid = 0.5 * (lo + hi);
+                if (resid_vec(mid)[0] < 0.0) == (r0 < 0.0) {
+                    lo = mid;
+                } else {
+                    hi = mid;
+                }
+            }
+            add(0.5 * (lo + hi), &mut roots);
+        }
         let (fp, fc, fnx) = (f[(i + n - 1) % n], f[i], f[(i + 1) % n]);
         if !(fc <= fp && fc <= fnx) {
             continue;
@@ -126,22 +159,7 @@ fn sweep_count(part: &ConvexPolygon, first: &Cone, rest: &[HalfPlane], scale: f6
                 f2 = resid(x2);
             }
         }
-        let x = 0.5 * (lo + hi);
-        if resid(x) <= 1e-7 * scale {
-            let x = crate::geometry::wrap_angle(x);
-            if !roots
-                .iter()
-                .any(|r| crate::geometry::angle_diff(*r, x).abs() < 1e-6)
-            {
-                roots.push(x);
-            }
-        } else if std::env::var("SWEEP_DEBUG").is_ok() {
-            eprintln!("sweep min at {x}: {}", resid(x));
-        }
-    }
-    if std::env::var("SWEEP_DEBUG").is_ok() {
-        roots.sort_by(f64::total_cmp);
-        eprintln!("sweep roots {roots:?}");
+        add(0.5 * (lo + hi), &mut roots);
     }
     roots.len()
 }
@@ -271,10 +289,12 @@ fn appendix_a_worst_case_reaches_6n_exactly() {
         assert_eq!(two.len(), 6 * n, "two cones, n = {n}");
         // And by the independent sweep.
         let scale = scale_of(&part, &cones);
-        assert_eq!(sweep_count(&part, &cones[0], &[h[1]], scale).max(0), {
-            // Cone 0 is bounded by the lines of edges 2 and 0; the third line is edge 1.
-            6 * n
-        });
+        // Cone 0 is bounded by the lines of edges 2 and 0; the third line is edge 1.
+        assert_eq!(
+            sweep_count(&part, &cones[0], &[h[1]], scale),
+            6 * n,
+            "sweep, n = {n}"
+        );
     }
 }
 
@@ -564,116 +584,4 @@ fn bad_input_is_a_typed_error() {
         Err(InscriptionError::DegenerateLines("concurrent"))
     ));
     assert!(HalfPlane::through(pt(0.0, 0.0), Vector::new(0.0, 0.0), 0).is_err());
-}
-
-#[test]
-#[ignore]
-fn debug_th1() {
-    let mut rng = ChaCha8Rng::seed_from_u64(43);
-    for trial in 0..7 {
-        let src = [
-            DataSource::Square10,
-            DataSource::Circle10,
-            DataSource::CircularMarch,
-            DataSource::Square100,
-        ][trial % 4];
-        let part = src.polygon(&mut rng);
-        let h = supporting_half_planes(&mut rng, &part);
-        if trial != 6 {
-            continue;
-        }
-        let poses = embed_in_half_planes(&part, &h).unwrap();
-        let c = [
-            cone_of_half_planes(&h[0], &h[1]),
-            cone_of_half_planes(&h[1], &h[2]),
-        ];
-        let scale = scale_of(&part, &c);
-        println!(
-            "trial {trial} n={} th1={} sweep={}",
-            part.len(),
-            poses.len(),
-            sweep_count(&part, &c[0], &[h[2]], scale)
-        );
-        let [hl, hr] = c[0].half_planes();
-        let h3 = h[2];
-        for i in 0..=30 {
-            let theta = 1.780 + 0.0005 * i as f64;
-            let rot = Pose::new(0.0, 0.0, theta);
-            let pl = hl.offset - brute_support(&part, &rot, &hl.normal);
-            let pr = hr.offset - brute_support(&part, &rot, &hr.normal);
-            let (a, b) = (hl.normal, hr.normal);
-            let det = a.x * b.y - a.y * b.x;
-            let tx = (b.y * pl - a.y * pr) / det;
-            let ty = (-b.x * pl + a.x * pr) / det;
-            let p = Pose::new(tx, ty, theta);
-            println!(
-                "{theta:.4} {:.3e}",
-                brute_support(&part, &p, &h3.normal) - h3.offset
-            );
-        }
-    }
-}
-
-#[test]
-#[ignore]
-fn debug_noise() {
-    let part = ConvexPolygon::new(vec![
-        pt(0.0, 0.0),
-        pt(30.0, 0.0),
-        pt(40.0, 20.0),
-        pt(10.0, 30.0),
-    ])
-    .unwrap();
-    let truth = Pose::new(50.0, 40.0, 30f64.to_radians());
-    let c = [
-        cone_of(&part, &truth, &pt(-40.0, 0.0)).unwrap(),
-        cone_of(&part, &truth, &pt(120.0, 130.0)).unwrap(),
-    ];
-    let sigma = 0.1f64.to_radians();
-    let mut rng = ChaCha8Rng::seed_from_u64(1);
-    let nd = rand_distr::Normal::new(0.0, sigma).unwrap();
-    let turn = |v: Vector, a: f64| {
-        Vector::new(v.x * a.cos() - v.y * a.sin(), v.x * a.sin() + v.y * a.cos())
-    };
-    let c: Vec<Cone> = c
-        .iter()
-        .map(|c| {
-            let l = turn(c.left, rng.sample(nd));
-            let r = turn(c.right, rng.sample(nd));
-            Cone {
-                apex: c.apex,
-                left: l,
-                right: r,
-            }
-        })
-        .collect();
-    let prepared = PreparedPart::new(&part);
-    let scale = scale_of(&part, &c);
-    let cons: Vec<_> = c
-        .iter()
-        .flat_map(super::many_cones::constraints_of)
-        .collect();
-    let r = super::robust::refine(&prepared, &cons, truth, &Tolerance::angular(sigma), scale);
-    println!(
-        "refined from truth (exact cones): {:?} chi2 {} res {}",
-        r.pose, r.chi2, r.residual
-    );
-    let mut raw = Vec::new();
-    super::two_cones::candidates(
-        &prepared,
-        &c[0],
-        &c[1],
-        super::two_cones::Gate {
-            gate: 30.0,
-            margin: 0.2,
-        },
-        &mut raw,
-    );
-    for p in &raw {
-        let r = super::robust::refine(&prepared, &cons, *p, &Tolerance::angular(sigma), scale);
-        println!(
-            "cand {:?} -> {:?} chi2 {:.3} res {:.3}",
-            p, r.pose, r.chi2, r.residual
-        );
-    }
 }
