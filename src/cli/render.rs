@@ -34,7 +34,10 @@ pub struct RenderArgs {
 }
 
 pub fn run(a: &RenderArgs, _g: &Globals) -> Result<Outcome, CliError> {
-    let out = a.out.clone().unwrap_or_else(|| a.file.with_extension("svg"));
+    let out = a
+        .out
+        .clone()
+        .unwrap_or_else(|| a.file.with_extension("svg"));
     let ext = a.file.extension().and_then(|e| e.to_str()).unwrap_or("");
     let svg = match ext {
         "toml" => render_toml(a)?,
@@ -74,27 +77,50 @@ fn render_toml(a: &RenderArgs) -> Result<String, CliError> {
         } else {
             Vec::new()
         };
-        return Ok(draw_world(&w, &parts, &[], &format!("world `{}`", w.name), None));
+        return Ok(draw_world(
+            &w,
+            &parts,
+            &[],
+            &format!("world `{}`", w.name),
+            None,
+        ));
     }
     let sc = scenario::scenario_from_source(&src).map_err(|e| CliError::Input(e.to_string()))?;
     let sim = scenario::build_world(&sc).map_err(|e| CliError::Input(e.to_string()))?;
     let start: Vec<PlacedPart> = (0..sim.parts.len())
         .map(|i| PlacedPart {
-            label: if a.run { String::new() } else { sim.parts[i].name.clone() },
+            label: if a.run {
+                String::new()
+            } else {
+                sim.parts[i].name.clone()
+            },
             polygon: sim.part_world_polygon(i),
             style: if a.run {
                 Style::stroke("#1d4a9a", 1.0).dashed()
             } else {
                 Style::filled("#3a73d9", 0.35, "#1d4a9a")
             },
+            label_at: None,
         })
         .collect();
     if !a.run {
-        return Ok(draw_world(&sc.world, &start, &[], &format!("scenario `{}`: start", sc.name), None));
+        return Ok(draw_world(
+            &sc.world,
+            &start,
+            &[],
+            &format!("scenario `{}`: start", sc.name),
+            None,
+        ));
     }
     let dir = std::env::temp_dir().join(format!("tabletop-render-{}", std::process::id()));
-    let report = scenario::run_scenario(&sc, &RunOptions { log_dir: dir.clone() }, None)
-        .map_err(|e| CliError::Internal(e.to_string()))?;
+    let report = scenario::run_scenario(
+        &sc,
+        &RunOptions {
+            log_dir: dir.clone(),
+        },
+        None,
+    )
+    .map_err(|e| CliError::Internal(e.to_string()))?;
     let _ = std::fs::remove_dir_all(&dir);
     let paths: Vec<Vec<crate::geometry::Point>> =
         report.trajectories.iter().map(|(_, p)| p.clone()).collect();
@@ -105,6 +131,7 @@ fn render_toml(a: &RenderArgs) -> Result<String, CliError> {
             label: name.clone(),
             polygon: sim.parts[i].polygon.transformed(pose),
             style: Style::filled("#3a73d9", 0.45, "#1d4a9a"),
+            label_at: None,
         });
     }
     let paths = paths

@@ -13,6 +13,8 @@ pub struct PlacedPart {
     pub polygon: Polygon,
     /// How to draw it.
     pub style: Style,
+    /// Where the label goes (default: beside the centroid).
+    pub label_at: Option<Point>,
 }
 
 /// The extent of everything drawn: fences, belts, table, sensors, pushers, and extra points.
@@ -79,7 +81,12 @@ pub fn draw_world(
             let d = v.normalize() * (0.1 * (c.max.x - c.min.x).min(c.max.y - c.min.y).max(1.0));
             arrow(&mut svg, &(mid - d), &(mid + d), "#99904a");
         }
-        svg.text(&c.min, &format!("{} ({:.0}, {:.0})/s", c.name, v.x, v.y), 11.0, "#6b6430");
+        svg.text(
+            &c.min,
+            &format!("{} ({:.0}, {:.0})/s", c.name, v.x, v.y),
+            11.0,
+            "#6b6430",
+        );
     }
     for f in &world.fences {
         let d = (f.to - f.from).normalize();
@@ -89,10 +96,18 @@ pub fn draw_world(
             &Style::filled("#777788", 0.8, "#444455"),
         );
         svg.line(&f.from, &f.to, &Style::stroke("#222233", 2.5));
-        svg.text(&(f.from + (f.to - f.from) * 0.5 + right * 1.5), &f.name, 11.0, "#222233");
+        svg.text(
+            &(f.from + (f.to - f.from) * 0.5 + right * 1.5),
+            &f.name,
+            11.0,
+            "#222233",
+        );
     }
     for p in &world.pushers {
-        svg.polygon(&p.polygon.transformed(&p.pose), &Style::filled("#e08a3c", 0.6, "#a0561a"));
+        svg.polygon(
+            &p.polygon.transformed(&p.pose),
+            &Style::filled("#e08a3c", 0.6, "#a0561a"),
+        );
         let c = p.polygon.transformed(&p.pose).centroid();
         svg.text(&c, &p.name, 11.0, "#7a3e0e");
     }
@@ -104,7 +119,8 @@ pub fn draw_world(
         let c = p.polygon.centroid();
         svg.dot(&c, 2.5, &p.style.stroke);
         if !p.label.is_empty() {
-            svg.text(&(c + Vector::new(2.0, 2.0)), &p.label, 11.0, "#112244");
+            let at = p.label_at.unwrap_or(c + Vector::new(2.0, 2.0));
+            svg.text(&at, &p.label, 11.0, "#112244");
         }
     }
     for s in &world.cone_sensors {
@@ -138,20 +154,29 @@ pub fn arrow(svg: &mut Svg, a: &Point, b: &Point, colour: &str) {
     );
 }
 
-/// The parts catalogue of a world laid out in a row, each at the identity pose shifted so they
-/// do not overlap, with its name.
+/// The parts catalogue of a world laid out on a grid (four a row), each at the identity
+/// orientation with its name underneath.
 pub fn catalogue(world: &World) -> Vec<PlacedPart> {
-    let mut x = 0.0;
+    let cell = world
+        .parts
+        .iter()
+        .map(|p| {
+            let (lo, hi) = p.polygon.aabb();
+            (hi.x - lo.x).max(hi.y - lo.y)
+        })
+        .fold(1.0, f64::max)
+        * 1.4;
     let mut out = Vec::new();
-    for p in &world.parts {
-        let (lo, hi) = p.polygon.aabb();
-        let shift = Pose::new(x - lo.x, -lo.y, 0.0);
+    for (k, p) in world.parts.iter().enumerate() {
+        let (col, row) = ((k % 4) as f64, (k / 4) as f64);
+        let (lo, _) = p.polygon.aabb();
+        let shift = Pose::new(col * cell - lo.x, -row * cell * 1.2 - lo.y, 0.0);
         out.push(PlacedPart {
             label: p.name.clone(),
             polygon: p.polygon.transformed(&shift),
             style: Style::filled("#3a73d9", 0.35, "#1d4a9a"),
+            label_at: Some(pt(col * cell, -row * cell * 1.2 - 0.12 * cell)),
         });
-        x += (hi.x - lo.x) * 1.25 + 5.0;
     }
     out
 }
