@@ -202,9 +202,10 @@ pub(crate) fn corner_stable_poses_of_hull(
         left_after[i] = cur_l;
         bottom_after[i] = cur_b;
     }
-    let slope = |theta: f64, a: usize, b: usize| {
-        let r = Pose::new(0.0, 0.0, theta);
-        cb * r.rotate(&hull.q(a)).y - sb * r.rotate(&hull.q(b)).x
+    // U'(θ) = cos β·(R q_a)_y − sin β·(R q_b)_x, with (sin θ, cos θ) computed once a breakpoint.
+    let slope = |(s, c): (f64, f64), a: usize, b: usize| {
+        let (qa, qb) = (hull.q(a), hull.q(b));
+        cb * (s * qa.x + c * qa.y) - sb * (c * qb.x - s * qb.y)
     };
     let tau = 1e-12 * hull.radius();
     let mut stable = Vec::new();
@@ -215,9 +216,9 @@ pub(crate) fn corner_stable_poses_of_hull(
     let mut left_slope = vec![0.0; m];
     for i in 0..m {
         let prev = (i + m - 1) % m;
-        let th = bps[i].theta;
-        left_slope[i] = slope(th, left_after[prev], bottom_after[prev]);
-        right_slope[i] = slope(th, left_after[i], bottom_after[i]);
+        let sc = bps[i].theta.sin_cos();
+        left_slope[i] = slope(sc, left_after[prev], bottom_after[prev]);
+        right_slope[i] = slope(sc, left_after[i], bottom_after[i]);
     }
     for i in 0..m {
         let (dl, dr) = (left_slope[i], right_slope[i]);

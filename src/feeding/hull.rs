@@ -28,7 +28,8 @@ pub struct PushHull {
     idx: Vec<usize>,
     q: Vec<Vector>,
     normal: Vec<f64>,
-    on_edge: Vec<Vec<usize>>,
+    on_edge: Vec<usize>,
+    edge_start: Vec<usize>,
     radius: f64,
 }
 
@@ -54,22 +55,22 @@ impl PushHull {
             .collect();
         // Vertices of the part lying on a hull edge: for a simple polygon they lie on the chain
         // between the edge's two hull vertices, so one pass over the chains finds them (exactly).
-        let on_edge = (0..h)
-            .map(|k| {
-                let (a, b) = (idx[k], idx[(k + 1) % h]);
-                let mut list = vec![a];
-                let mut i = (a + 1) % n;
-                while i != b {
-                    if orient2d(&vs[a], &vs[b], &vs[i]) == 0.0 && on_segment(&vs[a], &vs[b], &vs[i])
-                    {
-                        list.push(i);
-                    }
-                    i = (i + 1) % n;
+        let mut on_edge = Vec::with_capacity(2 * h + 1);
+        let mut edge_start = Vec::with_capacity(h + 1);
+        for k in 0..h {
+            let (a, b) = (idx[k], idx[(k + 1) % h]);
+            edge_start.push(on_edge.len());
+            on_edge.push(a);
+            let mut i = (a + 1) % n;
+            while i != b {
+                if orient2d(&vs[a], &vs[b], &vs[i]) == 0.0 && on_segment(&vs[a], &vs[b], &vs[i]) {
+                    on_edge.push(i);
                 }
-                list.push(b);
-                list
-            })
-            .collect();
+                i = (i + 1) % n;
+            }
+            on_edge.push(b);
+        }
+        edge_start.push(on_edge.len());
         let radius = q.iter().map(|v| v.norm()).fold(0.0, f64::max);
         PushHull {
             centroid,
@@ -77,6 +78,7 @@ impl PushHull {
             q,
             normal,
             on_edge,
+            edge_start,
             radius,
         }
     }
@@ -114,7 +116,8 @@ impl PushHull {
     /// The part's own indices of the vertices on hull edge `k`, in order along the edge: its two
     /// hull vertices and any part vertex lying exactly on the segment between them.
     pub fn edge_vertices(&self, k: usize) -> &[usize] {
-        &self.on_edge[k % self.on_edge.len()]
+        let k = k % self.idx.len();
+        &self.on_edge[self.edge_start[k]..self.edge_start[k + 1]]
     }
 
     /// The largest distance from the centroid to a hull vertex: the size scale for tolerances.

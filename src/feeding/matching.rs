@@ -47,7 +47,7 @@ mod tests {
     fn wrapping_and_nearest_win() {
         let poses = [Pose::new(0.0, 0.0, 0.001), Pose::new(0.0, 0.0, -0.001)];
         assert_eq!(
-            match_pose(&poses, &Pose::new(0.0, 0.0, 6.2832), 0.01, 0.1),
+            match_pose(&poses, &Pose::new(0.0, 0.0, 6.2830), 0.01, 0.1),
             Some(1)
         );
         assert_eq!(
