@@ -2,6 +2,7 @@
 //! Polygons"): the state graph and its minimax search, an independent sampled oracle, cage
 //! formation, and the per-step caging and escape checks.
 
+mod bucket_queue;
 mod cage;
 mod coverage;
 mod error;

@@ -1,9 +1,8 @@
 //! Fig. 7's minimax search on an implicit state graph (no graph in memory).
 
+use super::bucket_queue::BucketQueue;
 use super::{Formulation, State};
-use crate::geometry::{project_on_segment, Point, Polygon};
-use std::cmp::Reverse;
-use std::collections::BinaryHeap;
+use crate::geometry::Polygon;
 
 /// Parent code of a node the search started from.
 const SOURCE: u8 = 7;
@@ -23,14 +22,13 @@ const REVERSE: [u8; 6] = [0, 3, 5, 1, 4, 2];
 /// | 5 | `V_{i−1}E_j` | `E_iV_{j−1}` | opposite side ([`Formulation::Complete`]) |
 ///
 /// An edge through a corner on the diagonal, or across a square `E_i × E_i`, does not exist.
-struct Implicit<'a> {
-    v: &'a [Point],
+struct Implicit {
     n: usize,
     nn: usize,
     complete: bool,
 }
 
-impl Implicit<'_> {
+impl Implicit {
     #[inline]
     fn state(&self, id: usize) -> State {
         if id < self.nn {
@@ -56,39 +54,6 @@ impl Implicit<'_> {
             self.n - 1
         } else {
             k - 1
-        }
-    }
-
-    /// Squared minimum inner distance of a node.
-    #[inline]
-    fn cost2(&self, id: usize) -> f64 {
-        let (p, e) = if id < self.nn {
-            (id / self.n, id % self.n)
-        } else {
-            let k = id - self.nn;
-            (k % self.n, k / self.n)
-        };
-        let q = project_on_segment(&self.v[p], &self.v[e], &self.v[self.next(e)]);
-        (self.v[p] - q).norm_squared()
-    }
-
-    #[inline]
-    fn is_initial(&self, id: usize) -> bool {
-        let (i, j) = self.ij(id);
-        if id < self.nn {
-            i == j
-        } else {
-            self.next(i) == j
-        }
-    }
-
-    #[inline]
-    fn is_final(&self, id: usize) -> bool {
-        let (i, j) = self.ij(id);
-        if id < self.nn {
-            self.next(j) == i
-        } else {
-            i == j
         }
     }
 
@@ -147,53 +112,120 @@ impl Implicit<'_> {
 /// are compared squared.
 pub(crate) fn search_implicit(poly: &Polygon, formulation: Formulation) -> (Vec<State>, usize) {
     let n = poly.len();
+    let nn = n * n;
     let g = Implicit {
-        v: poly.vertices(),
         n,
-        nn: n * n,
+        nn,
         complete: formulation == Formulation::Complete,
     };
-    let total = 2 * n * n;
-    let mut parent = vec![0u8; total];
-    let mut stack: Vec<usize> = Vec::new();
-    let mut heap: BinaryHeap<Reverse<(u64, usize)>> = BinaryHeap::new();
-    for (id, code) in parent.iter_mut().enumerate() {
-        if g.is_initial(id) {
-            *code = SOURCE;
-            stack.push(id);
+    let complete = g.complete;
+    // Vertex coordinates relative to the first vertex (better conditioned for far-off parts),
+    // edge vectors and their inverse squared lengths.
+    let o = poly.vertex(0);
+    let vx: Vec<f64> = poly.vertices().iter().map(|p| p.x - o.x).collect();
+    let vy: Vec<f64> = poly.vertices().iter().map(|p| p.y - o.y).collect();
+    let ex: Vec<f64> = (0..n).map(|e| vx[(e + 1) % n] - vx[e]).collect();
+    let ey: Vec<f64> = (0..n).map(|e| vy[(e + 1) % n] - vy[e]).collect();
+    let inv: Vec<f64> = (0..n)
+        .map(|e| 1.0 / (ex[e] * ex[e] + ey[e] * ey[e]))
+        .collect();
+    // Squared distance from vertex p to edge e (the witness is recomputed in world coordinates).
+    let cost2 = |p: usize, e: usize| {
+        let (dx, dy) = (vx[p] - vx[e], vy[p] - vy[e]);
+        let t = ((dx * ex[e] + dy * ey[e]) * inv[e]).clamp(0.0, 1.0);
+        let (qx, qy) = (dx - t * ex[e], dy - t * ey[e]);
+        qx * qx + qy * qy
+    };
+    let mut parent = vec![0u8; 2 * nn];
+    let mut stack: Vec<u32> = Vec::new();
+    // No node is farther apart than the bounding box's diagonal.
+    let (lo, hi) = poly.aabb();
+    let max_key = (hi - lo).norm_squared();
+    let mut heap = BucketQueue::new(max_key, (nn / 4).clamp(1, 1 << 20));
+    for i in 0..n {
+        // The initial nodes V_iE_i and E_iV_{i+1}.
+        for id in [g.ve(i, i), g.ev(i, g.next(i))] {
+            parent[id] = SOURCE;
+            stack.push(id as u32);
         }
     }
-    let mut level = 0.0f64;
+    let mut level = 0u64;
     let mut settled = 0usize;
-    let end = 'search: loop {
+    let mut found: Option<usize> = None;
+    // Discovers node `y` (reached in direction `dir`) whose squared cost is the distance from
+    // vertex `p` to edge `e`, and which is final when `fin`.
+    macro_rules! visit {
+        ($y:expr, $dir:expr, $p:expr, $e:expr, $fin:expr) => {{
+            let y = $y;
+            if parent[y] == 0 {
+                parent[y] = $dir + 1;
+                if $fin {
+                    found = Some(y);
+                }
+                let c = cost2($p, $e).to_bits();
+                if c <= level {
+                    stack.push(y as u32);
+                } else {
+                    heap.push(c, y as u32);
+                }
+            }
+        }};
+    }
+    let end = loop {
         let x = match stack.pop() {
-            Some(x) => x,
+            Some(x) => x as usize,
             None => match heap.pop() {
-                Some(Reverse((k, x))) => {
-                    level = level.max(f64::from_bits(k));
-                    x
+                Some((k, x)) => {
+                    level = level.max(k);
+                    x as usize
                 }
                 // G is connected (every polygon has a coverage), so a final node is always found.
                 None => unreachable!("the state graph of a polygon connects initial to final"),
             },
         };
         settled += 1;
-        for dir in 0..6u8 {
-            if let Some(y) = g.neighbour(x, dir) {
-                if parent[y] != 0 {
-                    continue;
-                }
-                parent[y] = dir + 1;
-                if g.is_final(y) {
-                    break 'search y;
-                }
-                let c = g.cost2(y);
-                if c <= level {
-                    stack.push(y);
-                } else {
-                    heap.push(Reverse((c.to_bits(), y)));
+        let is_ev = x >= nn;
+        let k = if is_ev { x - nn } else { x };
+        let i = k / n;
+        let j = k - i * n;
+        let i1 = if i + 1 == n { 0 } else { i + 1 };
+        let j1 = if j + 1 == n { 0 } else { j + 1 };
+        let i0 = if i == 0 { n - 1 } else { i - 1 };
+        let j0 = if j == 0 { n - 1 } else { j - 1 };
+        // Finality: V_aE_b is final when b + 1 = a, E_aV_b when a = b.
+        if !is_ev {
+            if i != j {
+                visit!(nn + i * n + j, 0, j, i, false);
+                visit!(nn + i0 * n + j, 3, j, i0, i0 == j);
+                if complete {
+                    visit!(i1 * n + j, 2, i1, j, j1 == i1);
                 }
             }
+            if i != j1 {
+                visit!(nn + i * n + j1, 1, j1, i, i == j1);
+                visit!(nn + i0 * n + j1, 4, j1, i0, i0 == j1);
+            }
+            if complete && i0 != j {
+                visit!(i0 * n + j, 5, i0, j, j1 == i0);
+            }
+        } else {
+            if i != j {
+                visit!(i * n + j, 0, i, j, j1 == i);
+                visit!(i * n + j0, 3, i, j0, j == i);
+                if complete {
+                    visit!(nn + i * n + j1, 2, j1, i, i == j1);
+                }
+            }
+            if i1 != j {
+                visit!(i1 * n + j, 1, i1, j, j1 == i1);
+                visit!(i1 * n + j0, 4, i1, j0, j == i1);
+            }
+            if complete && i != j0 {
+                visit!(nn + i * n + j0, 5, j0, i, i == j0);
+            }
+        }
+        if let Some(y) = found {
+            break y;
         }
     };
     let mut ids = vec![end];
