@@ -14,6 +14,10 @@ fn main() -> ExitCode {
             return ExitCode::from(code);
         }
     };
+    // Ctrl-C: runs stop at the next step, finish their logs, and the process exits 130.
+    let _ = ctrlc::set_handler(|| {
+        tabletop::cli::INTERRUPTED.store(true, std::sync::atomic::Ordering::SeqCst);
+    });
     match dispatch(&cli) {
         Ok(out) => {
             let mut stdout = std::io::stdout().lock();

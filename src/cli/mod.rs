@@ -14,6 +14,7 @@ mod sense_probe;
 mod stable_poses;
 
 pub use args::{AngleArg, PartArgs, PointArg, PoseArg};
+pub use run::INTERRUPTED;
 
 use clap::{Parser, Subcommand};
 

@@ -122,3 +122,68 @@ fn render_draws_a_scenario() {
     assert!(text.matches("<polygon").count() >= 3, "{text}");
     assert!(text.contains("bottom") && text.contains("left"));
 }
+
+fn spawn_long_run(logs: &std::path::Path) -> std::process::Child {
+    std::process::Command::new(env!("CARGO_BIN_EXE_tabletop"))
+        .args([
+            "run",
+            "tests/fixtures/long_wait.toml",
+            "--quiet",
+            "--log-dir",
+        ])
+        .arg(logs)
+        .current_dir(super::root())
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .unwrap()
+}
+
+/// Waits until the run has started writing (its temporary file exists).
+fn wait_for_temp(logs: &std::path::Path) {
+    for _ in 0..200 {
+        let any = std::fs::read_dir(logs).unwrap().any(|e| {
+            e.unwrap()
+                .file_name()
+                .to_string_lossy()
+                .ends_with(".partial")
+        });
+        if any {
+            return;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(25));
+    }
+    panic!("the run never started its log");
+}
+
+#[test]
+fn sigint_finishes_the_log_and_exits_130() {
+    let logs = scratch("sigint");
+    let mut child = spawn_long_run(&logs);
+    wait_for_temp(&logs);
+    std::thread::sleep(std::time::Duration::from_millis(200));
+    let ok = std::process::Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(ok.success());
+    let status = child.wait().unwrap();
+    assert_eq!(status.code(), Some(130));
+    let log = logs.join("long_wait.mcap");
+    let summary = tabletop::log::summarize(&log).unwrap();
+    assert!(summary
+        .expectations
+        .iter()
+        .any(|e| !e.passed && e.detail.contains("interrupted")));
+    tabletop::log::decode_all(&log).unwrap();
+}
+
+#[test]
+fn sigkill_leaves_no_file_at_the_final_path() {
+    let logs = scratch("sigkill");
+    let mut child = spawn_long_run(&logs);
+    wait_for_temp(&logs);
+    child.kill().unwrap(); // SIGKILL
+    child.wait().unwrap();
+    assert!(!logs.join("long_wait.mcap").exists());
+}
