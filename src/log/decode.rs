@@ -24,15 +24,60 @@ pub struct DecodedMessage {
     pub text: String,
 }
 
-/// Decodes every message of the log at `path`, in file order.
-///
-/// Protobuf messages are decoded with prost into the foxglove schema type their schema names
-/// and must re-encode to exactly the bytes read: prost skips unknown fields silently, and this
-/// check turns such a message (or any non-canonical encoding) into an error instead. JSON
-/// messages must parse, and those on `tabletop.Expectation` must have exactly its fields.
-/// A schema this reader does not know, an unreadable file, a failed chunk CRC or a truncated
-/// file is an error that names the file (and the message, by index, topic and time).
-pub fn decode_all(path: &Path) -> Result<Vec<DecodedMessage>, LogError> {
+/// A decoded message body: the foxglove schema type its schema names, or a JSON value.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Body {
+    /// `foxglove.SceneUpdate`.
+    SceneUpdate(fg::SceneUpdate),
+    /// `foxglove.PosesInFrame`.
+    PosesInFrame(fg::PosesInFrame),
+    /// `foxglove.FrameTransforms`.
+    FrameTransforms(fg::FrameTransforms),
+    /// `foxglove.Log`.
+    Log(fg::Log),
+    /// Any JSON-encoded message.
+    Json(Value),
+}
+
+impl Body {
+    /// The canonical text of [`DecodedMessage::text`].
+    pub fn canonical_text(&self) -> String {
+        match self {
+            Body::SceneUpdate(m) => format!("{m:?}"),
+            Body::PosesInFrame(m) => format!("{m:?}"),
+            Body::FrameTransforms(m) => format!("{m:?}"),
+            Body::Log(m) => format!("{m:?}"),
+            Body::Json(v) => canonical_json(v),
+        }
+    }
+}
+
+/// One message of a log, decoded into its type (for a renderer or a test that looks at poses or
+/// readings rather than text).
+#[derive(Clone, Debug, PartialEq)]
+pub struct LogMessage {
+    /// Its channel's topic.
+    pub topic: String,
+    /// Log time in nanoseconds of simulation time.
+    pub log_time_ns: u64,
+    /// Publish time in nanoseconds.
+    pub publish_time_ns: u64,
+    /// Its schema's name.
+    pub schema: String,
+    /// The decoded body.
+    pub body: Body,
+}
+
+impl LogMessage {
+    /// Log time in seconds of simulation time.
+    pub fn time(&self) -> f64 {
+        super::nanos_to_seconds(self.log_time_ns)
+    }
+}
+
+/// Reads and decodes every message of the log at `path`, in file order, with the checks of
+/// [`decode_all`].
+pub fn read_messages(path: &Path) -> Result<Vec<LogMessage>, LogError> {
     let log = LogBytes::read(path)?;
     let mut out = Vec::new();
     for (index, m) in log.messages()?.enumerate() {
@@ -43,34 +88,56 @@ pub fn decode_all(path: &Path) -> Result<Vec<DecodedMessage>, LogError> {
             .as_ref()
             .map(|s| s.name.clone())
             .unwrap_or_else(|| "(none)".into());
-        let fail = |reason: String| LogError::Decode {
-            path: path.to_path_buf(),
-            index,
-            topic: m.channel.topic.clone(),
-            schema: schema.clone(),
-            log_time_ns: m.log_time,
-            reason,
-        };
-        let text = decode_one(&m.channel.message_encoding, &schema, &m.data).map_err(fail)?;
-        out.push(DecodedMessage {
+        let body = decode_one(&m.channel.message_encoding, &schema, &m.data).map_err(|reason| {
+            LogError::Decode {
+                path: path.to_path_buf(),
+                index,
+                topic: m.channel.topic.clone(),
+                schema: schema.clone(),
+                log_time_ns: m.log_time,
+                reason,
+            }
+        })?;
+        out.push(LogMessage {
             topic: m.channel.topic.clone(),
             log_time_ns: m.log_time,
             publish_time_ns: m.publish_time,
             schema,
-            text,
+            body,
         });
     }
     Ok(out)
 }
 
-/// The canonical text of one message, from its channel's message encoding and schema name.
-pub(crate) fn decode_one(encoding: &str, schema: &str, data: &[u8]) -> Result<String, String> {
+/// Decodes every message of the log at `path`, in file order, into its canonical text.
+///
+/// Protobuf messages are decoded with prost into the foxglove schema type their schema names
+/// and must re-encode to exactly the bytes read: prost skips unknown fields silently, and this
+/// check turns such a message (or any non-canonical encoding) into an error instead. JSON
+/// messages must parse, and those on `tabletop.Expectation` must have exactly its fields.
+/// A schema this reader does not know, an unreadable file, a failed chunk CRC or a truncated
+/// file is an error that names the file (and the message, by index, topic and time).
+pub fn decode_all(path: &Path) -> Result<Vec<DecodedMessage>, LogError> {
+    Ok(read_messages(path)?
+        .into_iter()
+        .map(|m| DecodedMessage {
+            text: m.body.canonical_text(),
+            topic: m.topic,
+            log_time_ns: m.log_time_ns,
+            publish_time_ns: m.publish_time_ns,
+            schema: m.schema,
+        })
+        .collect())
+}
+
+/// One message's body, from its channel's message encoding and schema name.
+pub(crate) fn decode_one(encoding: &str, schema: &str, data: &[u8]) -> Result<Body, String> {
     match encoding {
         "protobuf" => match schema {
-            "foxglove.SceneUpdate" => protobuf::<fg::SceneUpdate>(data),
-            "foxglove.PosesInFrame" => protobuf::<fg::PosesInFrame>(data),
-            "foxglove.FrameTransforms" => protobuf::<fg::FrameTransforms>(data),
-            "foxglove.Log" => protobuf::<fg::Log>(data),
+            "foxglove.SceneUpdate" => protobuf(data).map(Body::SceneUpdate),
+            "foxglove.PosesInFrame" => protobuf(data).map(Body::PosesInFrame),
+            "foxglove.FrameTransforms" => protobuf(data).map(Body::FrameTransforms),
+            "foxglove.Log" => protobuf(data).map(Body::Log),
             other => Err(format!("no protobuf decoder for schema `{other}`")),
         },
         "json" => {
@@ -78,7 +145,7 @@ pub(crate) fn decode_one(encoding: &str, schema: &str, data: &[u8]) -> Result<St
             if schema == EXPECTATION_SCHEMA {
                 expectation(&value)?;
             }
-            Ok(canonical_json(&value))
+            Ok(Body::Json(value))
         }
         other => Err(format!("unknown message encoding `{other}`")),
     }
@@ -98,14 +165,14 @@ pub(crate) fn expectation(value: &Value) -> Result<Expectation, String> {
     serde_json::from_value(value.clone()).map_err(|e| e.to_string())
 }
 
-fn protobuf<M: prost::Message + Default + std::fmt::Debug>(data: &[u8]) -> Result<String, String> {
+fn protobuf<M: prost::Message + Default>(data: &[u8]) -> Result<M, String> {
     let msg = M::decode(data).map_err(|e| e.to_string())?;
     if msg.encode_to_vec() != data {
         return Err(
             "re-encodes to different bytes (unknown fields or a non-canonical encoding)".into(),
         );
     }
-    Ok(format!("{msg:?}"))
+    Ok(msg)
 }
 
 /// Compact JSON with the keys of every object sorted, so the text does not depend on the

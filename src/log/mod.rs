@@ -30,7 +30,7 @@ mod summary;
 mod time;
 mod writer;
 
-pub use decode::{decode_all, DecodedMessage};
+pub use decode::{decode_all, read_messages, Body, DecodedMessage, LogMessage};
 pub use error::LogError;
 pub use json_schema::{
     any_schema, expectation_schema, Expectation, ANY_SCHEMA, EXPECTATIONS_TOPIC, EXPECTATION_SCHEMA,

@@ -237,6 +237,52 @@ fn every_kind_of_message_reads_back_with_the_mcap_reader() {
         }
     }
 
+    // Each FileDescriptorSet is closed: every message type a field refers to (including the
+    // google.protobuf well-known types) is defined in the set, as a decoder needs.
+    for s in summary
+        .schemas
+        .values()
+        .filter(|s| s.encoding == "protobuf")
+    {
+        let fds = foxglove::prost_types::FileDescriptorSet::decode(&s.data[..]).unwrap();
+        fn collect(
+            prefix: &str,
+            msgs: &[foxglove::prost_types::DescriptorProto],
+            defined: &mut Vec<String>,
+            used: &mut Vec<String>,
+        ) {
+            for m in msgs {
+                let name = format!("{prefix}.{}", m.name());
+                for f in &m.field {
+                    if !f.type_name().is_empty() {
+                        used.push(f.type_name().to_string());
+                    }
+                }
+                for e in &m.enum_type {
+                    defined.push(format!("{name}.{}", e.name()));
+                }
+                collect(&name, &m.nested_type, defined, used);
+                defined.push(name);
+            }
+        }
+        let (mut defined, mut used) = (Vec::new(), Vec::new());
+        for f in &fds.file {
+            let prefix = format!(".{}", f.package());
+            collect(&prefix, &f.message_type, &mut defined, &mut used);
+            for e in &f.enum_type {
+                defined.push(format!("{prefix}.{}", e.name()));
+            }
+        }
+        for u in &used {
+            assert!(
+                defined.contains(u),
+                "{}: `{u}` is not defined in the set",
+                s.name
+            );
+        }
+        assert!(!used.is_empty(), "{} refers to no other type?", s.name);
+    }
+
     // Every message, in order, decoded with prost and compared by value.
     let msgs: Vec<mcap::Message> = mcap::MessageStream::new(&bytes)
         .unwrap()
@@ -463,6 +509,18 @@ fn every_kind_of_message_reads_back_with_the_mcap_reader() {
     let decoded = decode_all(&path).unwrap();
     assert_eq!(decoded.len(), 10);
     assert_eq!(decoded[4].text, r#"{"apex":[1.0,2.0],"hit":true}"#);
+    let typed = tabletop::log::read_messages(&path).unwrap();
+    assert_eq!(typed.len(), 10);
+    match &typed[2].body {
+        tabletop::log::Body::FrameTransforms(tf) => {
+            assert_eq!(tf.transforms[1].child_frame_id, "square")
+        }
+        other => panic!("message 2 is {other:?}"),
+    }
+    assert_eq!(typed[8].time(), 1.5);
+    for (t, d) in typed.iter().zip(&decoded) {
+        assert_eq!(t.body.canonical_text(), d.text);
+    }
 }
 
 #[test]
