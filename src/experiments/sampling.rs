@@ -1,8 +1,264 @@
-//! Experiments of this area (see the module's `experiments()` list).
+//! Experiments of sensing by point sampling (Jia & Erdmann 1994, §3.6, Tables 4 and 5, Fig. 8).
+//!
+//! Scenes follow §3.6.1: polygons are cycles of a random walk on an arrangement of 100 random
+//! lines, scaled to a perimeter and placed "uniformly" in a square (orientation uniform, then
+//! position uniform among those that keep the polygon inside). The square is 1000 units wide in
+//! the sparse tests (Table 4) and 250 in the dense ones (Table 5). Sample points keep a clearance
+//! of 0.5 units from every boundary (the paper dropped regions below an unstated area instead).
 
-use super::ExperimentSpec;
+use super::{ExperimentError, ExperimentParams, ExperimentResult, ExperimentSpec};
+use crate::geometry::Polygon;
+use crate::sensing::sampling::scenes::{
+    diameter, scaled_to_perimeter, uniform_pose_in_square, LineArrangement,
+};
+use crate::sensing::sampling::{ceil_log2, fig8_lower, fig8_upper, plan_sampling, SamplingOptions};
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use serde_json::{json, Value};
 
 /// This area's experiments.
 pub fn experiments() -> Vec<ExperimentSpec> {
-    vec![]
+    vec![
+        ExperimentSpec {
+            name: "sampling-sparse",
+            about: "Jia & Erdmann 1994 Table 4: sample points for 50-100 sparse random polygons/poses",
+            run: sparse,
+        },
+        ExperimentSpec {
+            name: "sampling-dense",
+            about: "Jia & Erdmann 1994 Table 5: sample points for densely overlapping polygons/poses",
+            run: dense,
+        },
+        ExperimentSpec {
+            name: "sampling-fig8",
+            about: "Jia & Erdmann 1994 Fig. 8: constructions whose minimum region basis is ⌈log n⌉ and n−1",
+            run: fig8,
+        },
+    ]
+}
+
+/// Side of the sparse square (world units); the dense square is a quarter of it.
+const SIDE: f64 = 1000.0;
+/// Clearance of every sample point (world units).
+const CLEARANCE: f64 = 0.5;
+/// Node budget of the exact minimum.
+const EXACT_BUDGET: u64 = 300_000;
+
+/// One test group of a table: how the polygons are drawn, and the paper's rows.
+struct Group {
+    label: &'static str,
+    side: f64,
+    /// `Some(p)`: poses of one polygon of perimeter `p`; `None`: distinct polygons.
+    single: Option<f64>,
+    /// Perimeter range of distinct polygons.
+    perimeters: (f64, f64),
+    /// `(polys, paper regions, paper sampling points)`.
+    paper: &'static [(usize, usize, usize)],
+}
+
+const TABLE4: [Group; 2] = [
+    Group {
+        label: "a",
+        side: SIDE,
+        single: None,
+        perimeters: (SIDE / 4.0, 3.0 * SIDE / 4.0),
+        paper: &[
+            (50, 320, 31),
+            (60, 500, 37),
+            (70, 594, 41),
+            (80, 783, 46),
+            (90, 973, 47),
+            (100, 1422, 51),
+        ],
+    },
+    Group {
+        label: "b",
+        side: SIDE,
+        single: Some(5.0 * SIDE / 8.0),
+        perimeters: (0.0, 0.0),
+        paper: &[
+            (50, 362, 36),
+            (60, 609, 34),
+            (70, 741, 34),
+            (80, 1061, 39),
+            (90, 1125, 49),
+            (100, 1643, 61),
+        ],
+    },
+];
+
+const TABLE5: [Group; 2] = [
+    Group {
+        label: "c",
+        side: SIDE / 4.0,
+        single: None,
+        perimeters: (SIDE / 8.0, SIDE / 2.0),
+        paper: &[
+            (25, 776, 8),
+            (30, 998, 8),
+            (35, 1270, 12),
+            (40, 1759, 12),
+            (45, 2153, 11),
+            (50, 2678, 13),
+        ],
+    },
+    Group {
+        label: "d",
+        side: SIDE / 4.0,
+        single: Some(5.0 * SIDE / 8.0),
+        perimeters: (0.0, 0.0),
+        paper: &[
+            (10, 264, 4),
+            (20, 1121, 7),
+            (25, 1781, 6),
+            (30, 2796, 7),
+            (35, 3655, 9),
+            (40, 4995, 9),
+        ],
+    },
+];
+
+/// A random polygon of the line arrangement with at least a random 3–7 corners.
+fn walk_polygon(rng: &mut ChaCha8Rng, lines: &LineArrangement) -> Polygon {
+    let k = rng.random_range(3..=7);
+    lines.random_polygon(rng, k)
+}
+
+/// The single polygon of groups (b) and (d): perimeter `5/8` of the sparse square, and fat
+/// enough (diameter under 0.9 × the dense square) to fit the dense square at every orientation,
+/// as footnote 9 requires.
+fn single_polygon(rng: &mut ChaCha8Rng, lines: &LineArrangement, perimeter: f64) -> Polygon {
+    loop {
+        let p = scaled_to_perimeter(&walk_polygon(rng, lines), perimeter);
+        if diameter(&p) < 0.9 * SIDE / 4.0 {
+            return p;
+        }
+    }
+}
+
+/// A scene of `n` placed polygons for a group.
+fn scene(
+    rng: &mut ChaCha8Rng,
+    lines: &LineArrangement,
+    g: &Group,
+    single: &Polygon,
+    n: usize,
+) -> Vec<Polygon> {
+    (0..n)
+        .map(|_| loop {
+            let shape = match g.single {
+                Some(_) => single.clone(),
+                None => {
+                    let per = rng.random_range(g.perimeters.0..=g.perimeters.1);
+                    scaled_to_perimeter(&walk_polygon(rng, lines), per)
+                }
+            };
+            if diameter(&shape) >= g.side {
+                continue; // footnote 9: such polygons were avoided
+            }
+            if let Some(pose) = uniform_pose_in_square(rng, &shape, g.side) {
+                break shape.transformed(&pose);
+            }
+        })
+        .collect()
+}
+
+fn number(mean: f64, trials: usize) -> Value {
+    if trials == 1 {
+        json!(mean.round() as i64)
+    } else {
+        json!((mean * 10.0).round() / 10.0)
+    }
+}
+
+fn run_groups(p: &ExperimentParams, groups: &[Group]) -> Result<ExperimentResult, ExperimentError> {
+    let trials = p.trials.unwrap_or(1).max(1);
+    let mut rng = ChaCha8Rng::seed_from_u64(p.seed);
+    let lines = LineArrangement::random(&mut rng, 100);
+    let single = single_polygon(&mut rng, &lines, 5.0 * SIDE / 8.0);
+    let mut rows = Vec::new();
+    let mut notes = vec![format!(
+        "means over {trials} scene(s) a row; clearance {CLEARANCE} units; exact minimum by branch \
+         and bound ({EXACT_BUDGET} nodes), null where it did not finish; paper columns from the paper's table"
+    )];
+    let mut worst_ratio: f64 = 0.0;
+    for g in groups {
+        for &(n, paper_regions, paper_points) in g.paper {
+            let (mut regions, mut points, mut exact_sum, mut exact_n) = (0.0, 0.0, 0.0, 0usize);
+            for _ in 0..trials {
+                let polys = scene(&mut rng, &lines, g, &single, n);
+                let opts = SamplingOptions {
+                    clearance: CLEARANCE,
+                    exact_budget: Some(EXACT_BUDGET),
+                    ..Default::default()
+                };
+                let r = plan_sampling(&polys, &opts).map_err(|e| {
+                    ExperimentError::Internal(format!("group {} n = {n}: {e}", g.label))
+                })?;
+                regions += r.regions as f64;
+                points += r.plan.points.len() as f64;
+                if let Some(m) = r.exact_minimum {
+                    exact_sum += m as f64;
+                    exact_n += 1;
+                    worst_ratio = worst_ratio.max(r.plan.points.len() as f64 / m as f64);
+                }
+            }
+            let t = trials as f64;
+            rows.push(json!({
+                "group": g.label,
+                "polys": n,
+                "regions": number(regions / t, trials),
+                "sampling points": number(points / t, trials),
+                "lower bound": ceil_log2(n),
+                "exact minimum": if exact_n == trials { number(exact_sum / t, trials) } else { Value::Null },
+                "paper regions": paper_regions,
+                "paper sampling points": paper_points,
+            }));
+        }
+    }
+    if worst_ratio > 0.0 {
+        notes.push(format!(
+            "largest greedy / exact ratio where computed: {worst_ratio:.3}"
+        ));
+    }
+    Ok(ExperimentResult { rows, notes })
+}
+
+fn sparse(p: &ExperimentParams) -> Result<ExperimentResult, ExperimentError> {
+    run_groups(p, &TABLE4)
+}
+
+fn dense(p: &ExperimentParams) -> Result<ExperimentResult, ExperimentError> {
+    run_groups(p, &TABLE5)
+}
+
+fn fig8(_p: &ExperimentParams) -> Result<ExperimentResult, ExperimentError> {
+    let mut rows = Vec::new();
+    for (label, build, max_n) in [
+        ("a", fig8_lower as fn(usize) -> Vec<Polygon>, 32usize),
+        ("b", fig8_upper as fn(usize) -> Vec<Polygon>, 16usize),
+    ] {
+        for n in 2..=max_n {
+            let polys = build(n);
+            let opts = SamplingOptions {
+                exact_budget: Some(1 << 22),
+                ..Default::default()
+            };
+            let r = plan_sampling(&polys, &opts)
+                .map_err(|e| ExperimentError::Internal(format!("Fig. 8({label}) n = {n}: {e}")))?;
+            rows.push(json!({
+                "construction": label,
+                "polys": n,
+                "regions": r.regions,
+                "lower bound": ceil_log2(n),
+                "upper bound": n - 1,
+                "greedy": r.plan.points.len(),
+                "exact minimum": r.exact_minimum,
+            }));
+        }
+    }
+    Ok(ExperimentResult {
+        rows,
+        notes: vec!["(a) should reach ⌈log₂ n⌉ and (b) n − 1 exactly (Lemma 1 is tight)".into()],
+    })
 }

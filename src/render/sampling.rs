@@ -48,8 +48,10 @@ pub fn sampling_figure(poses: &[Polygon], report: &SamplingReport, fences: bool)
         svg.line(&Point::new(0.0, 0.0), &Point::new(0.0, hi.y), &fence);
     }
     for (k, p) in poses.iter().enumerate() {
-        let c = colour(&[k as u64 + 1]);
-        svg.polygon(p, &Style::filled(&c, 0.08, &c));
+        let c = format!("hsl({}, 70%, 38%)", (k * 137) % 360);
+        let mut st = Style::filled(&c, 0.06, &c);
+        st.width = 1.5;
+        svg.polygon(p, &st);
     }
     for (k, q) in plan.points.iter().enumerate() {
         svg.circle(q, plan.point_clearance[k], &Style::stroke("#c00", 0.7));

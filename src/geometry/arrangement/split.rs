@@ -181,6 +181,10 @@ fn merge_points(points: &[Point], tol: f64) -> Vec<u32> {
 }
 
 /// Adds to each segment every merged vertex of a neighbouring segment that lies within `tol`.
+///
+/// For a pair `(s, r)` only the stretch of `r` within a few `tol` of the line through `s` can
+/// hold such vertices; it is an interval of `r`'s parameter, found in O(1), and `r`'s points in
+/// it are found by binary search in its sorted split list.
 fn route_near_vertices(
     segs: &mut [Seg],
     pairs: &[(u32, u32)],
@@ -188,19 +192,49 @@ fn route_near_vertices(
     rep: &[u32],
     tol: f64,
 ) {
+    for s in segs.iter_mut() {
+        s.splits
+            .sort_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)));
+    }
+    // Snapped coordinates move a point by at most the cluster's spread: keep a margin.
+    let margin = 4.0 * tol;
     let mut extra: Vec<Vec<(f64, u32)>> = vec![Vec::new(); segs.len()];
     for &(i, j) in pairs {
         for (s, r) in [(i as usize, j as usize), (j as usize, i as usize)] {
             let (a, b) = (segs[s].a, segs[s].b);
-            for &(_, id) in &segs[r].splits {
-                let root = rep[id as usize];
-                if segs[s].splits.iter().any(|&(_, q)| rep[q as usize] == root) {
+            let (c, d) = (segs[r].a, segs[r].b);
+            let ab = b - a;
+            let len = ab.norm();
+            let side = |p: &Point| (ab.x * (p.y - a.y) - ab.y * (p.x - a.x)) / len;
+            let (d0, d1) = (side(&c), side(&d));
+            let (lo, hi) = if (d1 - d0).abs() <= f64::EPSILON * (d0.abs() + d1.abs()) {
+                if d0.abs() > margin {
                     continue;
                 }
-                let p = points[root as usize];
-                if point_segment_distance(&p, &a, &b) <= tol {
-                    extra[s].push((param(&a, &b, &p), root));
+                (0.0, 1.0)
+            } else {
+                let t0 = (-margin - d0) / (d1 - d0);
+                let t1 = (margin - d0) / (d1 - d0);
+                (t0.min(t1).max(0.0), t0.max(t1).min(1.0))
+            };
+            if lo > hi {
+                continue;
+            }
+            let sp = &segs[r].splits;
+            let first = sp.partition_point(|x| x.0 < lo);
+            for &(t, id) in &sp[first..] {
+                if t > hi {
+                    break;
                 }
+                let root = rep[id as usize];
+                let p = points[root as usize];
+                if point_segment_distance(&p, &a, &b) > tol
+                    || segs[s].splits.iter().any(|&(_, q)| rep[q as usize] == root)
+                    || extra[s].iter().any(|&(_, q)| q == root)
+                {
+                    continue;
+                }
+                extra[s].push((param(&a, &b, &p), root));
             }
         }
     }
@@ -214,16 +248,20 @@ fn route_near_vertices(
 fn assemble(segs: &[Seg], points: &[Point], rep: &[u32]) -> Graph {
     let mut raw: Vec<(u32, u32, u32)> = Vec::new();
     let mut chain: Vec<u32> = Vec::new();
+    // Position of each representative in the current chain (valid while `chain[pos] == r`).
+    let mut pos_in_chain = vec![u32::MAX; points.len()];
     for s in segs {
         let mut sp = s.splits.clone();
         sp.sort_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)));
         chain.clear();
         for &(_, id) in &sp {
             let r = rep[id as usize];
-            if let Some(pos) = chain.iter().position(|&q| q == r) {
+            let p = pos_in_chain[r as usize] as usize;
+            if p < chain.len() && chain[p] == r {
                 // A cluster met twice along one edge: drop the loop between the visits.
-                chain.truncate(pos + 1);
+                chain.truncate(p + 1);
             } else {
+                pos_in_chain[r as usize] = chain.len() as u32;
                 chain.push(r);
             }
         }

@@ -73,7 +73,8 @@ pub fn exact_minimum(
     if let Some(inc) = incumbent {
         search.best = Some(inc.to_vec());
     }
-    search.run(&[full]);
+    let live: Vec<usize> = (0..pats.len()).collect();
+    search.run(&[full], &live);
     match (search.best, search.aborted) {
         (Some(b), false) => ExactResult::Optimal(b),
         (None, false) => ExactResult::Infeasible,
@@ -103,7 +104,8 @@ impl Search<'_> {
         self.best.as_ref().map_or(usize::MAX, |b| b.len())
     }
 
-    fn run(&mut self, classes: &[u64]) {
+    /// `live`: the patterns that may still split something here (a superset of the useful ones).
+    fn run(&mut self, classes: &[u64], live: &[usize]) {
         if self.aborted {
             return;
         }
@@ -132,12 +134,20 @@ impl Search<'_> {
         if self.chosen.len() + ceil_log2(largest) >= self.bound() {
             return;
         }
+        // Only patterns that still split an open pair are worth passing down.
+        let live: Vec<usize> = live
+            .iter()
+            .copied()
+            .filter(|&k| !self.forbidden[k] && splits(&open, self.pats[k].0) > 0)
+            .collect();
         // The most constrained pair among the two lowest members of each class.
         let mut pick: Option<Vec<usize>> = None;
         for &c in &open {
             let i = c.trailing_zeros();
             let j = (c & (c - 1)).trailing_zeros();
-            let cands: Vec<usize> = (0..self.pats.len())
+            let cands: Vec<usize> = live
+                .iter()
+                .copied()
                 .filter(|&k| {
                     !self.forbidden[k] && ((self.pats[k].0 >> i) ^ (self.pats[k].0 >> j)) & 1 == 1
                 })
@@ -159,7 +169,7 @@ impl Search<'_> {
                 .filter(|c| c.count_ones() >= 2)
                 .collect();
             self.chosen.push(k);
-            self.run(&refined);
+            self.run(&refined, &live);
             self.chosen.pop();
             if self.aborted {
                 for &q in &cands[..idx] {

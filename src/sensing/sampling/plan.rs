@@ -59,13 +59,16 @@ pub enum GreedyMethod {
     Bucket,
     /// Partition refinement with lazy counts ([`greedy_partition`]).
     Partition,
-    /// Bucket when the Hitting Set instance has at most [`BUCKET_LIMIT`] entries, else partition.
+    /// Partition refinement, whose canonical tie-break (lowest region index, and regions are
+    /// numbered largest first) favours roomy regions; the bucket structure breaks ties by list
+    /// order. Both make the same greedy choices up to ties.
     #[default]
     Auto,
 }
 
-/// Largest `Σ |S_i △ S_j|` for which [`GreedyMethod::Auto`] builds the explicit instance.
-pub const BUCKET_LIMIT: u64 = 4_000_000;
+/// Largest `Σ |S_i △ S_j|` for which [`GreedyMethod::Bucket`] builds the explicit instance;
+/// beyond it the bucket method falls back to partition refinement.
+pub const BUCKET_LIMIT: u64 = 50_000_000;
 
 /// Options of [`plan_sampling`].
 #[derive(Clone, Copy, Debug)]
@@ -197,8 +200,10 @@ impl Circles<'_> {
 /// Decisions where the paper leaves room: the paper thresholds regions by *area* (footnote 11)
 /// for speed; we threshold by the inscribed radius itself, which is what robustness needs, and
 /// keep it cheap by testing only the regions the greedy is about to take (after an area-based
-/// upper bound). Each point is the centre found by [`largest_inscribed_circle`] and its reported
-/// clearance is its actual distance to the boundary, never less than the clearance asked for.
+/// upper bound). Each chosen region is then swapped for the region with the same containing set
+/// and the largest inscribed circle (same signatures, more room). Each point is the centre found
+/// by [`largest_inscribed_circle`] and its reported clearance is its actual distance to the
+/// boundary, never less than the clearance asked for.
 pub fn plan_sampling(
     poses: &[Polygon],
     opts: &SamplingOptions,
@@ -221,9 +226,8 @@ pub fn plan_sampling(
         cache: vec![None; arr.faces().len()],
     };
     let method = match opts.method {
-        GreedyMethod::Auto if inst.hitting_set_size() <= BUCKET_LIMIT => GreedyMethod::Bucket,
-        GreedyMethod::Auto => GreedyMethod::Partition,
-        m => m,
+        GreedyMethod::Bucket if inst.hitting_set_size() <= BUCKET_LIMIT => GreedyMethod::Bucket,
+        _ => GreedyMethod::Partition,
     };
     let GreedyOutcome { chosen, unresolved } = match method {
         GreedyMethod::Bucket => greedy_hitting_set(&inst, |e| circles.usable(faces[e], clearance)),
@@ -259,6 +263,7 @@ pub fn plan_sampling(
         }
         _ => None,
     };
+    let chosen = roomiest_equivalents(&inst, &faces, &mut circles, &chosen);
     let mut points = Vec::with_capacity(chosen.len());
     let mut point_clearance = Vec::with_capacity(chosen.len());
     for &e in &chosen {
@@ -282,6 +287,44 @@ pub fn plan_sampling(
         exact_minimum,
         method,
     })
+}
+
+/// Each chosen region replaced by the region with the same containing set (so the same
+/// signatures and the same discriminating power) whose inscribed circle is largest: the greedy
+/// cares only about containing sets, the sensor about room for error.
+fn roomiest_equivalents(
+    inst: &DiscriminatingSet,
+    faces: &[usize],
+    circles: &mut Circles,
+    chosen: &[usize],
+) -> Vec<usize> {
+    let mut same: std::collections::BTreeMap<&[u32], Vec<usize>> = Default::default();
+    for e in 0..inst.elements() {
+        same.entry(inst.col(e)).or_default().push(e);
+    }
+    chosen
+        .iter()
+        .map(|&e| {
+            let mut group = same[inst.col(e)].clone();
+            group.sort_by(|&x, &y| {
+                circles
+                    .upper(faces[y])
+                    .total_cmp(&circles.upper(faces[x]))
+                    .then(x.cmp(&y))
+            });
+            let mut best = (circles.get(faces[e]).radius, e);
+            for f in group {
+                if circles.upper(faces[f]) <= best.0 {
+                    break;
+                }
+                let r = circles.get(faces[f]).radius;
+                if r > best.0 {
+                    best = (r, f);
+                }
+            }
+            best.1
+        })
+        .collect()
 }
 
 /// The error for pairs left unresolved at `clearance`, with the largest clearance that works:
