@@ -432,14 +432,17 @@ fn place(
     let (mut left, left_flush_edge) = contacts_of(b.left_edge, left_vertices[1]);
     let (mut bottom, bottom_flush_edge) = contacts_of(b.bottom_edge, bottom_vertices[1]);
     let vs = polygon.vertices();
-    let x = -left
-        .iter()
-        .map(|&i| rot.apply(&vs[i]).x)
-        .fold(f64::INFINITY, f64::min);
-    let y = -bottom
-        .iter()
-        .map(|&i| rot.apply(&vs[i]).y)
-        .fold(f64::INFINITY, f64::min);
+    // `0.0 −` rather than negation: no negative zeros in the output.
+    let x = 0.0
+        - left
+            .iter()
+            .map(|&i| rot.apply(&vs[i]).x)
+            .fold(f64::INFINITY, f64::min);
+    let y = 0.0
+        - bottom
+            .iter()
+            .map(|&i| rot.apply(&vs[i]).y)
+            .fold(f64::INFINITY, f64::min);
     let pose = Pose::new(x, y, theta);
     // Order along each fence: bottom by x, left by y (ascending).
     bottom.sort_by(|&a, &b| pose.apply(&vs[a]).x.total_cmp(&pose.apply(&vs[b]).x));

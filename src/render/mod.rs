@@ -4,6 +4,7 @@
 pub mod inscription;
 pub mod sampling;
 pub mod caging;
+pub mod feeding;
 mod svg;
 pub mod world;
 
