@@ -1,2 +1,27 @@
-//! Proximity probing: reconstruct an unknown convex polygon, identify a known one
-//! (Adler, Panahi, van der Stappen & Goldberg, Algorithms 1 and 2).
+//! Proximity probing (Adler, Panahi, van der Stappen & Goldberg, "Efficient Proximity Probing
+//! Algorithms for Metrology"): a probe at a point returns the distance to the nearest object
+//! boundary (−1 inside). [`reconstruct`] determines an unknown convex polygon inside a known disk
+//! (Algorithm 1, at most 3.5n + k + 2 probes); [`identify`] tells which member of a known set it
+//! is (Algorithm 2, at most 2n + 2 probes).
+//!
+//! Readings come through [`ProbeOracle`], so the same code probes a plain polygon
+//! ([`PolygonOracle`]) and the live simulator.
+
+mod disk;
+mod error;
+mod identify;
+mod kit;
+mod options;
+mod oracle;
+mod reconstruct;
+mod ring;
+
+pub use disk::Disk;
+pub use error::ProbingError;
+pub use identify::{identify, Identification};
+pub use options::{ProbeOptions, Tolerances};
+pub use oracle::{NoisyOracle, PolygonOracle, ProbeOracle, ProbeRecord, RecordingOracle};
+pub use reconstruct::{acute_angles, probe_bound, reconstruct, FigureState, Reconstruction};
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,664 @@
+//! Algorithm 2 of Adler, Panahi, van der Stappen & Goldberg (§V): identify a convex polygon from
+//! a known finite set Γ (up to rotation and translation) with at most 2n + 2 probes.
+
+use super::kit::{circle_circle, dir, outer_tangent, rot90, rot_cw};
+use super::{Disk, ProbeOptions, ProbeOracle, ProbeRecord, ProbingError};
+use crate::geometry::{cross, ConvexPolygon, Point, Pose, Vector};
+use std::f64::consts::{FRAC_PI_2, PI};
+
+/// The result of [`identify`].
+#[derive(Clone, Debug)]
+pub struct Identification {
+    /// Index of the identified member of Γ (the first, if several members are congruent).
+    pub index: usize,
+    /// Whether the match needed the member's mirror image (only with `reflections`).
+    pub reflected: bool,
+    /// The pose mapping the member's own vertices to the world (for a reflected match: the
+    /// member's vertices with x negated, then this pose).
+    pub pose: Pose,
+    /// The identified polygon's vertices in the world, counterclockwise.
+    pub vertices: Vec<Point>,
+    /// Every probe, in order.
+    pub probes: Vec<ProbeRecord>,
+    /// The paper's bound 2n + 2 (Theorem V.5) for the identified member's n.
+    pub bound: f64,
+    /// Every member (index, reflected) still consistent with the readings (congruent ones).
+    pub consistent: Vec<(usize, bool)>,
+}
+
+impl Identification {
+    /// Number of probes used.
+    pub fn count(&self) -> usize {
+        self.probes.len()
+    }
+}
+
+/// A member of Γ as the walk sees it: vertices in clockwise order, edge lengths and exterior
+/// angles. `len[i]` is |w_i w_{i+1}|, `ext[i]` the exterior angle at w_i (turning clockwise).
+#[derive(Clone, Debug)]
+struct Member {
+    index: usize,
+    reflected: bool,
+    /// Own-frame vertices, clockwise.
+    w: Vec<Point>,
+    len: Vec<f64>,
+    ext: Vec<f64>,
+}
+
+impl Member {
+    fn new(index: usize, reflected: bool, poly: &ConvexPolygon) -> Member {
+        let mut w: Vec<Point> = poly.vertices().to_vec();
+        if reflected {
+            for p in &mut w {
+                p.x = -p.x;
+            }
+        } else {
+            w.reverse();
+        }
+        // `w` is now clockwise in both cases (a reflection turns counterclockwise into clockwise).
+        let n = w.len();
+        let len = (0..n).map(|i| (w[(i + 1) % n] - w[i]).norm()).collect();
+        let ext = (0..n)
+            .map(|i| {
+                let a = w[i] - w[(i + n - 1) % n];
+                let b = w[(i + 1) % n] - w[i];
+                // Clockwise turn from a to b, in (0, π).
+                (-cross(&a, &b)).atan2(a.dot(&b))
+            })
+            .collect();
+        Member {
+            index,
+            reflected,
+            w,
+            len,
+            ext,
+        }
+    }
+}
+
+/// A hypothesis: the walk's current vertex is member vertex `j` (clockwise indices), with the
+/// walk having seen `seen` vertices of it so far.
+#[derive(Clone, Copy, Debug)]
+struct Hyp {
+    m: usize,
+    j: usize,
+}
+
+/// Identifies which member of `known` (convex polygons in their own frames) lies, at an unknown
+/// pose, strictly inside `disk`: Algorithm 2 of Adler, Panahi, van der Stappen & Goldberg (§V),
+/// with at most 2n + 2 probes (Theorem V.5).
+///
+/// - Lemma V.3: two probes on ∂D closer than d = min(e_min, r₀ sin((π − ψ_max)/2)) (Lemma V.1:
+///   their disks touch one edge, one vertex, or an edge and its endpoint), a third at the
+///   tangency of their common tangent L₀,₁ on the larger disk; a zero reading confirms the first
+///   edge (3 probes), otherwise one more probe confirms an edge and its endpoint (4 probes).
+/// - Lemma V.4: one probe from the intersection of the regions from which every candidate next
+///   vertex is the nearest point gives that vertex.
+/// - Theorem V.5: one probe near the current vertex, beyond the extension of the current edge by
+///   less than e_min, is tangent to the next edge.
+///
+/// Every member's edge lengths and exterior angles are checked against each reading; the run
+/// stops as soon as all members still consistent are the same polygon at the same pose.
+///
+/// Decision (where the paper's Theorem V.5 is wrong): at an acute vertex (exterior angle above
+/// π/2) a probe on the extension of the current edge is nearest to the vertex itself, not to the
+/// next edge. We turn the probe direction clockwise by ψ chosen so that every candidate exterior
+/// angle φ satisfies φ − π/2 < ψ < φ; when no such ψ exists (candidates spanning more than π/2)
+/// a reading that hits the vertex costs one more probe. Reflections: with `reflections` the set
+/// is augmented by the members' mirror images (§V, Remark).
+///
+/// ```
+/// use tabletop::geometry::{pt, ConvexPolygon, Polygon, Pose};
+/// use tabletop::sensing::probing::{identify, Disk, PolygonOracle, ProbeOptions};
+/// let tri = ConvexPolygon::new(vec![pt(0.0, 0.0), pt(2.0, 0.0), pt(0.0, 1.0)]).unwrap();
+/// let sq = ConvexPolygon::new(vec![pt(0.0, 0.0), pt(1.0, 0.0), pt(1.0, 1.0), pt(0.0, 1.0)]).unwrap();
+/// let placed: Polygon = sq.transformed(&Pose::new(0.3, -0.2, 0.7)).polygon().clone();
+/// let mut oracle = PolygonOracle::new(placed);
+/// let id = identify(&mut oracle, Disk::new(pt(0.3, 0.3), 3.0).unwrap(), &[tri, sq], false,
+///                   &ProbeOptions::default()).unwrap();
+/// assert_eq!(id.index, 1);
+/// assert!(id.count() as f64 <= id.bound);
+/// ```
+pub fn identify(
+    oracle: &mut dyn ProbeOracle,
+    disk: Disk,
+    known: &[ConvexPolygon],
+    reflections: bool,
+    opts: &ProbeOptions,
+) -> Result<Identification, ProbingError> {
+    let disk = Disk::new(disk.center, disk.radius)?;
+    if known.is_empty() {
+        return Err(ProbingError::BadKnownSet("Γ is empty".into()));
+    }
+    let mut members = Vec::new();
+    for (i, p) in known.iter().enumerate() {
+        members.push(Member::new(i, false, p));
+        if reflections {
+            members.push(Member::new(i, true, p));
+        }
+    }
+    let e_min = members
+        .iter()
+        .flat_map(|m| m.len.iter().copied())
+        .fold(f64::INFINITY, f64::min);
+    let e_max = members
+        .iter()
+        .flat_map(|m| m.len.iter().copied())
+        .fold(0.0, f64::max);
+    // ψ_max: the largest interior angle; φ = π − ψ is the exterior angle.
+    let ext_min = members
+        .iter()
+        .flat_map(|m| m.ext.iter().copied())
+        .fold(f64::INFINITY, f64::min);
+    let psi_max = PI - ext_min;
+    let tol = opts.tolerances.scaled(disk.radius);
+    let mut w = Walker {
+        oracle,
+        probes: Vec::new(),
+        budget: opts.max_probes,
+        tol_match: (1e3 * tol.point).max(1e-9 * e_max),
+    };
+    // Lemma V.3: the first edge (a line, a point on it, its outward normal) and maybe a vertex.
+    let start = first_edge(&mut w, disk, e_min, psi_max, opts.start_angle)?;
+    // Orient: walking clockwise, P is on the right of d and the outward normal m on the left.
+    let m = start.normal;
+    let d = rot_cw(m);
+    // Hypotheses: every member vertex can be v_1 (the clockwise end of e_1).
+    let mut hyps: Vec<Hyp> = Vec::new();
+    for (mi, mm) in members.iter().enumerate() {
+        for j in 0..mm.w.len() {
+            hyps.push(Hyp { m: mi, j });
+        }
+    }
+    // v_1: known already (the vertex found is the clockwise end), else one probe (Lemma V.4).
+    let (v1, lower) = match start.vertex {
+        // The known point lies behind v along d: v is the clockwise end v_1.
+        Some(v) if (start.point - v).dot(&d) <= 0.0 => (Some(v), None),
+        // Otherwise v is the counterclockwise end v_n: e_1 runs from v along d.
+        Some(v) => (None, Some(v)),
+        None => (None, None),
+    };
+    let v1 = match v1 {
+        Some(v) => v,
+        None => {
+            // Candidates: v_1 = base + s·d, s ∈ [0, e_max] (Lemma V.4, "v_n not given").
+            let base = lower.unwrap_or(start.point);
+            let phis: Vec<f64> = members.iter().flat_map(|m| m.ext.iter().copied()).collect();
+            let (v, s) = vertex_probe(&mut w, base, d, 0.0, e_max, &phis, e_min)?;
+            if let Some(vn) = lower {
+                // e_1's length is known: keep hypotheses whose edge into j has it.
+                let l = s;
+                hyps.retain(|h| {
+                    let mm = &members[h.m];
+                    let n = mm.w.len();
+                    (mm.len[(h.j + n - 1) % n] - l).abs() <= w.tol_match
+                });
+                let _ = vn;
+            }
+            v
+        }
+    };
+    let mut vertices = vec![v1];
+    let mut cur_d = d;
+    let mut guard = 0usize;
+    loop {
+        guard += 1;
+        if guard > 10_000 {
+            return Err(ProbingError::BudgetExceeded { budget: w.budget });
+        }
+        if hyps.is_empty() {
+            return Err(ProbingError::NotIdentified {
+                probes: w.probes.len(),
+                what: "the readings match no member of the known set".into(),
+            });
+        }
+        // Identified when every consistent hypothesis predicts the same polygon.
+        if let Some(id) = settled(&members, &hyps, &vertices, cur_d, w.tol_match) {
+            let (hm, pose) = id;
+            let mm = &members[hm.m];
+            let mut world: Vec<Point> = mm.w.iter().map(|p| pose.apply(p)).collect();
+            world.reverse();
+            let mut consistent: Vec<(usize, bool)> = hyps
+                .iter()
+                .map(|h| (members[h.m].index, members[h.m].reflected))
+                .collect();
+            consistent.sort_unstable();
+            consistent.dedup();
+            let n = mm.w.len();
+            return Ok(Identification {
+                index: mm.index,
+                reflected: mm.reflected,
+                pose,
+                vertices: world,
+                probes: std::mem::take(&mut w.probes),
+                bound: 2.0 * n as f64 + 2.0,
+                consistent,
+            });
+        }
+        // Next edge at the current vertex (Theorem V.5), then its far vertex (Lemma V.4).
+        let v = *vertices.last().expect("a vertex");
+        let phis: Vec<f64> = hyps.iter().map(|h| members[h.m].ext[h.j]).collect();
+        let phi = next_edge_probe(&mut w, v, cur_d, &phis, e_min)?;
+        hyps.retain(|h| (members[h.m].ext[h.j] - phi).abs() <= 1e-6_f64.max(w.tol_match / e_min));
+        if hyps.is_empty() {
+            continue;
+        }
+        let d2 = rotate(cur_d, -phi);
+        let lens: Vec<f64> = hyps.iter().map(|h| members[h.m].len[h.j]).collect();
+        let nexts: Vec<f64> = hyps
+            .iter()
+            .map(|h| {
+                let mm = &members[h.m];
+                mm.ext[(h.j + 1) % mm.w.len()]
+            })
+            .collect();
+        let s_lo = lens.iter().copied().fold(f64::INFINITY, f64::min);
+        let s_hi = lens.iter().copied().fold(0.0, f64::max);
+        let (v2, s) = vertex_probe_multi(&mut w, v, d2, s_lo, s_hi, &lens, &nexts, e_min)?;
+        hyps.retain(|h| (members[h.m].len[h.j] - s).abs() <= w.tol_match);
+        for h in &mut hyps {
+            h.j = (h.j + 1) % members[h.m].w.len();
+        }
+        vertices.push(v2);
+        cur_d = d2;
+    }
+}
+
+fn rotate(v: Vector, a: f64) -> Vector {
+    let (s, c) = a.sin_cos();
+    Vector::new(c * v.x - s * v.y, s * v.x + c * v.y)
+}
+
+struct Walker<'o> {
+    oracle: &'o mut dyn ProbeOracle,
+    probes: Vec<ProbeRecord>,
+    budget: usize,
+    tol_match: f64,
+}
+
+impl Walker<'_> {
+    fn read(&mut self, x: Point) -> Result<f64, ProbingError> {
+        if self.probes.len() >= self.budget {
+            return Err(ProbingError::BudgetExceeded {
+                budget: self.budget,
+            });
+        }
+        let index = self.probes.len();
+        let f = self.oracle.probe(x);
+        self.probes.push(ProbeRecord {
+            index,
+            point: x,
+            reading: f,
+        });
+        if f == -1.0 {
+            return Err(ProbingError::ProbeInside { index, point: x });
+        }
+        if !(f.is_finite() && f >= 0.0) {
+            return Err(ProbingError::BadReading {
+                index,
+                point: x,
+                reading: f,
+            });
+        }
+        Ok(f)
+    }
+}
+
+/// What Lemma V.3 found.
+struct Start {
+    /// A point of P on the first edge's line.
+    point: Point,
+    /// The line's outward unit normal (away from P).
+    normal: Vector,
+    /// An endpoint of the edge, if confirmed.
+    vertex: Option<Point>,
+}
+
+/// Lemma V.3.
+fn first_edge(
+    w: &mut Walker,
+    disk: Disk,
+    e_min: f64,
+    psi_max: f64,
+    start_angle: f64,
+) -> Result<Start, ProbingError> {
+    let (dc, rd) = (disk.center, disk.radius);
+    let x0 = dc + rd * dir(start_angle);
+    let r0 = w.read(x0)?;
+    if r0 <= 0.0 {
+        return Err(ProbingError::NotInsideDisk {
+            point: x0,
+            reading: r0,
+        });
+    }
+    let d = e_min.min(r0 * ((PI - psi_max) / 2.0).sin());
+    // x1 on ∂D at chord 0.9·d from x0.
+    let step = 2.0 * ((0.45 * d / rd).min(1.0)).asin();
+    let x1 = dc + rd * dir(start_angle + step);
+    let r1 = w.read(x1)?;
+    if r1 <= 0.0 {
+        return Err(ProbingError::NotInsideDisk {
+            point: x1,
+            reading: r1,
+        });
+    }
+    // L_{0,1}: the outer tangent on P's side (towards D's centre).
+    let cands: Vec<_> = [true, false]
+        .iter()
+        .filter_map(|&l| outer_tangent(x0, r0, x1, r1, l))
+        .collect();
+    let t = cands
+        .iter()
+        .min_by(|a, b| {
+            let da = ((a.t1 + a.t2.coords) / 2.0 - dc).norm();
+            let db = ((b.t1 + b.t2.coords) / 2.0 - dc).norm();
+            da.total_cmp(&db)
+        })
+        .copied()
+        .ok_or_else(|| ProbingError::NotIdentified {
+            probes: w.probes.len(),
+            what: "the first two probe disks have no common tangent".into(),
+        })?;
+    let (xb, rb, tb, xs, rs) = if r1 >= r0 {
+        (x1, r1, t.t2, x0, r0)
+    } else {
+        (x0, r0, t.t1, x1, r1)
+    };
+    // p_{0,1}: the intersection of the two circles on P's side.
+    let p01 = circle_circle(x0, r0, x1, r1, 1e-12 * rd)
+        .into_iter()
+        .min_by(|a, b| (a - dc).norm().total_cmp(&(b - dc).norm()));
+    let x2 = tb;
+    let r2 = w.read(x2)?;
+    let zero = 1e-9 * rd;
+    let out = |q: Point, from: Point| (from - q).normalize();
+    if r2 <= zero {
+        // (a): L_{0,1} is the first edge.
+        return Ok(Start {
+            point: x2,
+            normal: out(x2, xb),
+            vertex: None,
+        });
+    }
+    let Some(p01) = p01 else {
+        return Err(ProbingError::NotIdentified {
+            probes: w.probes.len(),
+            what: "the first two probe disks do not meet (is the polygon inside the disk?)".into(),
+        });
+    };
+    let cone = [out(p01, x0), out(p01, x1), out(p01, x2)];
+    if (r2 - (x2 - p01).norm()).abs() <= 1e3 * zero {
+        // (b): p_{0,1} is a vertex; one probe near it on the far side of its normal cone.
+        return edge_at_vertex(w, p01, &cone, e_min);
+    }
+    // (c): probe p_{0,1}.
+    let x3 = p01;
+    let r3 = w.read(x3)?;
+    if r3 <= zero {
+        // The vertex p_{0,1}; C_2 touches one of its edges: the tangent from p_{0,1} to C_2.
+        let (point, normal) = tangent_edge(p01, x2, r2, &[x0, x1], &cone)?;
+        return Ok(Start {
+            point,
+            normal,
+            vertex: Some(p01),
+        });
+    }
+    // C_3 is tangent to L_{1,2}: the common tangent of the larger disk and C_2 on P's side.
+    let l12 = [true, false]
+        .iter()
+        .filter_map(|&l| outer_tangent(xb, rb, x2, r2, l))
+        .min_by(|a, b| {
+            let da = (a.t2 - x3).norm();
+            let db = (b.t2 - x3).norm();
+            da.total_cmp(&db)
+        })
+        .ok_or_else(|| ProbingError::NotIdentified {
+            probes: w.probes.len(),
+            what: "no common tangent of the second and third probe disks".into(),
+        })?;
+    let _ = (xs, rs);
+    Ok(Start {
+        point: l12.t2,
+        normal: out(l12.t2, x2),
+        vertex: None,
+    })
+}
+
+/// The edge through a confirmed vertex `v` tangent to the probe disk (c, r): of the two tangents
+/// from `v`, the one along which no earlier probe disk through `v` is entered.
+fn tangent_edge(
+    v: Point,
+    c: Point,
+    r: f64,
+    others: &[Point],
+    cone: &[Vector],
+) -> Result<(Point, Vector), ProbingError> {
+    let dv = c - v;
+    let dist = dv.norm();
+    if dist <= r {
+        return Err(ProbingError::NotIdentified {
+            probes: 0,
+            what: "a vertex lies inside a probe disk".into(),
+        });
+    }
+    let a = (r / dist).asin();
+    let base = dv / dist;
+    let mut best: Option<(f64, Point, Vector)> = None;
+    for sgn in [1.0, -1.0] {
+        let u = rotate(base, sgn * a);
+        let tp = v + u * (dist * a.cos());
+        // Along the edge from v, P must not enter the disks that pass through v.
+        let bad = cone
+            .iter()
+            .map(|n| u.dot(n))
+            .fold(f64::NEG_INFINITY, f64::max);
+        let normal = (c - tp).normalize();
+        if best.as_ref().is_none_or(|b| bad < b.0) {
+            best = Some((bad, tp, normal));
+        }
+    }
+    let _ = others;
+    let (_, tp, normal) = best.expect("two tangents");
+    Ok((tp, normal))
+}
+
+/// Case (b) of Lemma V.3: a vertex `v` whose normal cone holds `cone`: one probe at distance
+/// e_min/2 from `v`, a quarter turn beyond the cone's extreme normal, touches an incident edge.
+fn edge_at_vertex(
+    w: &mut Walker,
+    v: Point,
+    cone: &[Vector],
+    e_min: f64,
+) -> Result<Start, ProbingError> {
+    // The extreme pair of normals.
+    let mut cone: Vec<Vector> = cone.to_vec();
+    for _ in 0..4 {
+        let (mut ia, mut ib, mut best) = (0, 0, -2.0);
+        for i in 0..cone.len() {
+            for j in 0..cone.len() {
+                let c = cross(&cone[i], &cone[j]);
+                if c > best {
+                    best = c;
+                    ia = i;
+                    ib = j;
+                }
+            }
+        }
+        let (na, nb) = (cone[ia], cone[ib]);
+        // Rotate nb a quarter turn away from na (counterclockwise, since cross(na, nb) > 0).
+        let _ = na;
+        let wdir = rot90(nb);
+        let delta = 0.5 * e_min;
+        let x = v + delta * wdir;
+        let r = w.read(x)?;
+        if r <= 1e-12 * delta {
+            return Ok(Start {
+                point: x,
+                normal: nb,
+                vertex: Some(v),
+            });
+        }
+        if (r - delta).abs() <= 1e-9 * delta {
+            // Still in the vertex's cone: widen it and try again.
+            cone.push((x - v).normalize());
+            continue;
+        }
+        let (point, normal) = tangent_edge(v, x, r, &[], &cone)?;
+        return Ok(Start {
+            point,
+            normal,
+            vertex: Some(v),
+        });
+    }
+    Err(ProbingError::NotIdentified {
+        probes: w.probes.len(),
+        what: "could not find an edge at the first vertex".into(),
+    })
+}
+
+/// Lemma V.4 with a continuous range: v = base + s·d for an unknown s ∈ [s_lo, s_hi]; `phis`
+/// are the candidate exterior angles at v. Returns v and s.
+fn vertex_probe(
+    w: &mut Walker,
+    base: Point,
+    d: Vector,
+    s_lo: f64,
+    s_hi: f64,
+    phis: &[f64],
+    e_min: f64,
+) -> Result<(Point, f64), ProbingError> {
+    let cot = phis
+        .iter()
+        .map(|&p| if p < FRAC_PI_2 { 1.0 / p.tan() } else { 0.0 })
+        .fold(0.0, f64::max);
+    let lam = (s_hi - s_lo) * cot + 0.25 * e_min;
+    let m = rot90(d);
+    let x = base + s_hi * d + lam * m;
+    let r = w.read(x)?;
+    let q = (r * r - lam * lam).max(0.0).sqrt();
+    let s = s_hi - q;
+    if s < s_lo - w.tol_match {
+        return Err(ProbingError::NotIdentified {
+            probes: w.probes.len(),
+            what: format!("the vertex probe read {r}, shorter than any candidate edge allows"),
+        });
+    }
+    Ok((base + s * d, s))
+}
+
+/// Lemma V.4 with finitely many candidates (lengths `lens`, next exterior angles `nexts`).
+#[allow(clippy::too_many_arguments)]
+fn vertex_probe_multi(
+    w: &mut Walker,
+    base: Point,
+    d: Vector,
+    s_lo: f64,
+    s_hi: f64,
+    lens: &[f64],
+    nexts: &[f64],
+    e_min: f64,
+) -> Result<(Point, f64), ProbingError> {
+    let mut lam: f64 = 0.0;
+    for (&s, &p) in lens.iter().zip(nexts) {
+        if p < FRAC_PI_2 {
+            lam = lam.max((s_hi - s) / p.tan());
+        }
+    }
+    let lam = lam + 0.25 * e_min;
+    let _ = s_lo;
+    let m = rot90(d);
+    let x = base + s_hi * d + lam * m;
+    let r = w.read(x)?;
+    let q = (r * r - lam * lam).max(0.0).sqrt();
+    let s = s_hi - q;
+    Ok((base + s * d, s))
+}
+
+/// Theorem V.5: one probe at distance e_min/2 from vertex `v`, turned clockwise from the
+/// extension of the current edge `d` by ψ (see [`identify`]'s decision), touches the next edge;
+/// returns its exterior angle φ.
+fn next_edge_probe(
+    w: &mut Walker,
+    v: Point,
+    d: Vector,
+    phis: &[f64],
+    e_min: f64,
+) -> Result<f64, ProbingError> {
+    let hi = phis.iter().copied().fold(f64::INFINITY, f64::min);
+    let lo = phis.iter().copied().fold(f64::NEG_INFINITY, f64::max) - FRAC_PI_2;
+    let mut psi = if lo < hi {
+        (lo.max(0.0) + hi) / 2.0
+    } else {
+        hi / 2.0
+    };
+    if lo < 0.0 && hi > 0.0 {
+        // The paper's choice (the edge's extension) works for every candidate: keep it unless
+        // it would touch the next edge at its very end.
+        psi = 0.0_f64.max(lo + 0.5 * (hi - lo).min(0.2));
+    }
+    let delta = 0.5 * e_min;
+    for _ in 0..8 {
+        let u = rotate(d, -psi);
+        let x = v + delta * u;
+        let r = w.read(x)?;
+        if r <= 1e-12 * delta {
+            // The probe is on the next edge's line.
+            return Ok(psi);
+        }
+        if (r - delta).abs() <= 1e-9 * delta {
+            // Nearest to the vertex: the next edge turns more than ψ + π/2.
+            psi = (psi + FRAC_PI_2 + PI) / 2.0;
+            continue;
+        }
+        let ratio = (r / delta).clamp(-1.0, 1.0);
+        return Ok(psi + ratio.asin());
+    }
+    Err(ProbingError::NotIdentified {
+        probes: w.probes.len(),
+        what: "no probe touched the next edge".into(),
+    })
+}
+
+/// If every hypothesis predicts the same polygon from the vertices seen, returns one of them
+/// and its pose.
+fn settled(
+    members: &[Member],
+    hyps: &[Hyp],
+    seen: &[Point],
+    cur_d: Vector,
+    tol: f64,
+) -> Option<(Hyp, Pose)> {
+    let v = *seen.last()?;
+    let mut first: Option<(Hyp, Pose, Vec<Point>)> = None;
+    for h in hyps {
+        let mm = &members[h.m];
+        let n = mm.w.len();
+        // Member vertex h.j is at v, and its incoming edge has direction cur_d.
+        let a = mm.w[h.j] - mm.w[(h.j + n - 1) % n];
+        let theta = cur_d.y.atan2(cur_d.x) - a.y.atan2(a.x);
+        let rot = Pose::new(0.0, 0.0, theta);
+        let t = v - rot.apply(&mm.w[h.j]);
+        let pose = Pose::new(t.x, t.y, theta);
+        let world: Vec<Point> = mm.w.iter().map(|p| pose.apply(p)).collect();
+        match &first {
+            None => first = Some((*h, pose, world)),
+            Some((_, _, w0)) => {
+                if w0.len() != world.len() {
+                    return None;
+                }
+                let far = world
+                    .iter()
+                    .map(|p| {
+                        w0.iter()
+                            .map(|q| (p - q).norm())
+                            .fold(f64::INFINITY, f64::min)
+                    })
+                    .fold(0.0, f64::max);
+                if far > 1e3 * tol {
+                    return None;
+                }
+            }
+        }
+    }
+    first.map(|(h, p, _)| (h, p))
+}

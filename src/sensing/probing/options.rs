@@ -1,0 +1,105 @@
+//! Options and numerical tolerances of the probing algorithms.
+
+/// The numerical tolerances that replace the paper's exact tests (Adler et al. assume exact
+/// positions and readings, §II). Each is a length **relative to the known disk's radius R**
+/// (multiply by R to get world units).
+///
+/// Decisions (each tested in this module):
+/// - `point`: two known points of P closer than this are one point; a known point closer than
+///   this to a supporting line lies on it (so "a line tangent to three p-disks" becomes: the
+///   line through two known contact points, both within `point` of a supporting line).
+/// - `arc`: a cp-disk's feasible arc on ∂R shorter than this is a single point: its contact is
+///   known (this replaces "three p-disks pass through v" and "a line tangent to three p-disks",
+///   both of which shrink the middle disk's feasible arc to one point).
+/// - `tangent`: a line or circle within this of tangency to a circle touches it once.
+/// - `contain`: the condense test C_a ⊂ C_b is `|x_a − x_b| + r_a ≤ r_b + contain`. Kept tiny:
+///   a false positive would assert a wrong contact point.
+/// - `zero`: a reading ≤ this is 0 (the probe point is on ∂P), and a known point within this
+///   of a circle is on it.
+/// - `nudge`: every probe point is pushed this far into the infeasible region R, so a point
+///   computed on ∂P does not round into P's interior (which would read −1).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Tolerances {
+    /// Same point / point on a line.
+    pub point: f64,
+    /// Degenerate feasible arc.
+    pub arc: f64,
+    /// Tangency of lines and circles.
+    pub tangent: f64,
+    /// Disk containment for the condense operation.
+    pub contain: f64,
+    /// Zero reading; known point on a circle.
+    pub zero: f64,
+    /// Outward push of probe points.
+    pub nudge: f64,
+    /// An empty feasible arc by more than this is a contradiction.
+    pub inconsistent: f64,
+}
+
+impl Default for Tolerances {
+    /// Tolerances for exact readings (rounding only): `point` 1e-9, `arc` 1e-10, `tangent`
+    /// 1e-10, `contain` 1e-12, `zero` 1e-10, `nudge` 1e-13, `inconsistent` 1e-7 (all × R).
+    fn default() -> Self {
+        Tolerances {
+            point: 1e-9,
+            arc: 1e-10,
+            tangent: 1e-10,
+            contain: 1e-12,
+            zero: 1e-10,
+            nudge: 1e-13,
+            inconsistent: 1e-7,
+        }
+    }
+}
+
+impl Tolerances {
+    /// Tolerances for readings with a bounded error ±`eps` (world units) inside a known disk of
+    /// radius `radius`: every test is widened to a few times ε/R, never below the defaults.
+    pub fn for_noise(eps: f64, radius: f64) -> Tolerances {
+        let d = Tolerances::default();
+        let e = (eps.abs() / radius).max(0.0);
+        Tolerances {
+            point: d.point.max(8.0 * e),
+            arc: d.arc.max(4.0 * e),
+            tangent: d.tangent.max(4.0 * e),
+            contain: d.contain.max(2.0 * e),
+            zero: d.zero.max(2.0 * e),
+            nudge: d.nudge.max(3.0 * e),
+            inconsistent: d.inconsistent.max(100.0 * e),
+        }
+    }
+
+    pub(crate) fn scaled(&self, r: f64) -> Tolerances {
+        Tolerances {
+            point: self.point * r,
+            arc: self.arc * r,
+            tangent: self.tangent * r,
+            contain: self.contain * r,
+            zero: self.zero * r,
+            nudge: self.nudge * r,
+            inconsistent: self.inconsistent * r,
+        }
+    }
+}
+
+/// Options of [`super::reconstruct`] and [`super::identify`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ProbeOptions {
+    /// Numerical tolerances (relative to the known disk's radius).
+    pub tolerances: Tolerances,
+    /// Hard cap on probes; the run returns [`super::ProbingError::BudgetExceeded`] beyond it.
+    pub max_probes: usize,
+    /// Where on ∂D the first probe goes (angle about D's centre, radians).
+    pub start_angle: f64,
+}
+
+impl Default for ProbeOptions {
+    /// Exact tolerances, a budget of 100 000 probes, the first probe at angle 0.
+    fn default() -> Self {
+        ProbeOptions {
+            tolerances: Tolerances::default(),
+            max_probes: 100_000,
+            start_angle: 0.0,
+        }
+    }
+}
