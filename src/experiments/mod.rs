@@ -2,6 +2,7 @@
 //! `tabletop experiment NAME`. Each area registers its experiments in its own file.
 
 mod caging;
+mod caging_transport;
 mod feeding;
 mod inscription;
 mod probing;
@@ -61,6 +62,7 @@ pub fn registry() -> Vec<ExperimentSpec> {
     v.extend(sampling::experiments());
     v.extend(probing::experiments());
     v.extend(caging::experiments());
+    v.extend(caging_transport::experiments());
     v
 }
 
