@@ -5,7 +5,7 @@ use criterion::{criterion_group, criterion_main, Criterion};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use std::hint::black_box;
-use tabletop::geometry::{random, ConvexPolygon, Pose};
+use tabletop::geometry::{ConvexPolygon, Pose};
 use tabletop::sensing::inscription::instances::{cone_of, DataSource};
 use tabletop::sensing::inscription::{poses_from_cones_prepared, Cone, PreparedPart, Tolerance};
 
@@ -16,10 +16,25 @@ fn two_cones_for(part: &ConvexPolygon, rng: &mut ChaCha8Rng) -> [Cone; 2] {
     [a, b]
 }
 
+fn ellipse_gon(rng: &mut ChaCha8Rng, n: usize) -> ConvexPolygon {
+    use rand::Rng;
+    let mut a: Vec<f64> = (0..n)
+        .map(|_| rng.random::<f64>() * std::f64::consts::TAU)
+        .collect();
+    a.sort_by(f64::total_cmp);
+    let pts: Vec<_> = a
+        .iter()
+        .map(|t| tabletop::geometry::pt(t.cos(), 0.6 * t.sin()))
+        .collect();
+    ConvexPolygon::new(pts).unwrap()
+}
+
 fn two_cone_solve(c: &mut Criterion) {
     let mut rng = ChaCha8Rng::seed_from_u64(5);
     for n in [10usize, 1000] {
-        let part = random::circular_march(&mut rng, n, 1.0);
+        // Vertices at sorted random angles on an ellipse of axes 1 and 0.6 (a 1000-gon from
+        // the paper's generators is never that large: hulls of 1000 points have ~20-40).
+        let part = ellipse_gon(&mut rng, n);
         let cones = two_cones_for(&part, &mut rng);
         let prepared = PreparedPart::new(&part);
         c.bench_function(&format!("two-cone solve, {n}-gon (prepared part)"), |b| {

@@ -23,15 +23,17 @@ use crate::geometry::{cross, wrap_angle, ConvexPolygon, Pose};
 /// ```
 /// use tabletop::geometry::{pt, ConvexPolygon, Vector};
 /// use tabletop::sensing::inscription::{embed_in_half_planes, HalfPlane};
-/// // A unit square in the corner x ≥ 0, y ≥ 0 under the line x + y = 1.5.
+/// // A unit square in the corner x ≥ 0, y ≥ 0 under the line x + y = 2.
 /// let sq = ConvexPolygon::new(vec![pt(0.0, 0.0), pt(1.0, 0.0), pt(1.0, 1.0), pt(0.0, 1.0)]).unwrap();
 /// let h = [
 ///     HalfPlane::through(pt(0.0, 0.0), Vector::new(-1.0, 0.0), 0).unwrap(),
 ///     HalfPlane::through(pt(0.0, 0.0), Vector::new(0.0, -1.0), 1).unwrap(),
-///     HalfPlane::through(pt(1.5, 0.0), Vector::new(1.0, 1.0), 2).unwrap(),
+///     HalfPlane::through(pt(2.0, 0.0), Vector::new(1.0, 1.0), 2).unwrap(),
 /// ];
 /// let poses = embed_in_half_planes(&sq, &h).unwrap();
-/// assert!(!poses.is_empty() && poses.len() <= 6 * 4);
+/// assert!(poses.len() <= 6 * 4);
+/// // The square as given (flush in the corner, its far vertex on the line) is one of them.
+/// assert!(poses.iter().any(|c| c.pose.theta.abs() < 1e-9 && c.pose.x.abs() < 1e-9 && c.pose.y.abs() < 1e-9));
 /// ```
 pub fn embed_in_half_planes(
     part: &ConvexPolygon,

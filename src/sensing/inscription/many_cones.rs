@@ -104,10 +104,8 @@ pub fn poses_from_cones_prepared(
         .filter(|r| accepted(r, pair.len(), tol, scale))
         .map(to_candidate)
         .collect();
-    let mut s: Vec<Pose> = dedupe(step1, eps_t, eps_xy)
-        .into_iter()
-        .map(|c| c.pose)
-        .collect();
+    let step1_kept = dedupe(step1, eps_t, eps_xy);
+    let mut s: Vec<Pose> = step1_kept.iter().map(|c| c.pose).collect();
     // Steps 2 and 3 over the remaining cones.
     let lim = EXACT_REL * scale;
     for (i, cone) in cones.iter().enumerate() {
@@ -126,6 +124,14 @@ pub fn poses_from_cones_prepared(
             s.retain(|p| supports(part, cone, p, lim));
         }
     }
+    if cones.len() == 2 {
+        // Step 1 already refined and verified on every cone.
+        let kept: Vec<PoseCandidate> = s
+            .iter()
+            .filter_map(|p| step1_by_pose(&step1_kept, p))
+            .collect();
+        return Ok(kept);
+    }
     let out: Vec<PoseCandidate> = s
         .into_iter()
         .map(|p| refine(part, &all, p, tol, scale))
@@ -133,6 +139,10 @@ pub fn poses_from_cones_prepared(
         .map(to_candidate)
         .collect();
     Ok(dedupe(out, eps_t, eps_xy))
+}
+
+fn step1_by_pose(v: &[PoseCandidate], p: &Pose) -> Option<PoseCandidate> {
+    v.iter().find(|c| c.pose == *p).copied()
 }
 
 fn to_candidate(r: super::robust::Refined) -> PoseCandidate {

@@ -196,7 +196,8 @@ pub(crate) fn refine(
     let (mut cost, mut jtj, mut jtr, mut rmax) = eval(&p);
     let mut lambda = 1e-9;
     for _ in 0..60 {
-        if cost < 1e-24 {
+        // Converged to rounding: nothing left to gain.
+        if cost < 1e-24 || rmax <= 4.0 * f64::EPSILON * scale {
             break;
         }
         let mut a = jtj;
@@ -211,15 +212,16 @@ pub(crate) fn refine(
         let (c2, j2, r2, m2) = eval(&q);
         let small = delta[0].abs() < 1e-15 && delta[1].abs().max(delta[2].abs()) < 1e-15 * scale;
         if c2 <= cost {
+            let gain = cost - c2;
             p = q;
             (cost, jtj, jtr, rmax) = (c2, j2, r2, m2);
             lambda = (lambda / 10.0).max(1e-12);
-            if small {
+            if small || gain <= 1e-12 * cost {
                 break;
             }
         } else {
             lambda *= 10.0;
-            if lambda > 1e12 || small {
+            if lambda > 1e4 || small {
                 break;
             }
         }
