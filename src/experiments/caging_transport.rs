@@ -22,13 +22,13 @@ use std::f64::consts::TAU;
 pub fn experiments() -> Vec<ExperimentSpec> {
     vec![ExperimentSpec {
         name: "caging-transport",
-        about: "Vongmasa & Sudsang, Lemma 1: deforming-cage transport along an S path, g_max/φ_cov 0.5-1.5, disturbed (--trials per part and ratio, default 6; --part world file, default worlds/parts.toml)",
+        about: "Vongmasa & Sudsang, Lemma 1: deforming-cage transport along an S path, g_max/φ_cov 0.5-1.5, disturbed (--trials per part and ratio, default 20; --part world file, default worlds/parts.toml)",
         run: caging_transport,
     }]
 }
 
 /// Default trials per part and ratio.
-pub const DEFAULT_TRIALS: usize = 6;
+pub const DEFAULT_TRIALS: usize = 20;
 
 /// The fixed set-up of every trial (documented in docs/caging_transport.md).
 #[derive(Clone, Copy, Debug)]
@@ -322,7 +322,8 @@ fn caging_transport(p: &ExperimentParams) -> Result<ExperimentResult, Experiment
         outcomes.push(r.expect("every job ran")?);
     }
     let mut res = ExperimentResult::default();
-    let mut escapes_above: Vec<String> = Vec::new();
+    // Escapes above ratio 1, counted per part, in catalogue order.
+    let mut escapes_above = vec![0usize; parts_world.parts.len()];
     for (ri, &ratio) in ratios.iter().enumerate() {
         let sel: Vec<&TrialOutcome> = jobs
             .iter()
@@ -364,7 +365,7 @@ fn caging_transport(p: &ExperimentParams) -> Result<ExperimentResult, Experiment
         }));
         for ((pi, _, _), o) in jobs.iter().zip(&outcomes).filter(|((_, r, _), _)| *r == ri) {
             if o.escaped && ratio > 1.0 {
-                escapes_above.push(format!("{} at {ratio:.1}", parts_world.parts[*pi].name));
+                escapes_above[*pi] += 1;
             }
         }
     }
@@ -392,10 +393,17 @@ fn caging_transport(p: &ExperimentParams) -> Result<ExperimentResult, Experiment
     res.notes.push(format!(
         "Escapes below ratio 1 (Lemma 1 forbids them): {below_escapes}."
     ));
-    if !escapes_above.is_empty() {
+    let listed: Vec<String> = escapes_above
+        .iter()
+        .zip(&parts_world.parts)
+        .filter(|(n, _)| **n > 0)
+        .map(|(n, d)| format!("{} {n}", d.name))
+        .collect();
+    if !listed.is_empty() {
         res.notes.push(format!(
-            "Escapes above ratio 1: {}.",
-            escapes_above.join(", ")
+            "Escapes above ratio 1, per part (of {} trials each): {}.",
+            trials * ratios.iter().filter(|r| **r > 1.0).count(),
+            listed.join(", ")
         ));
     }
     Ok(res)
