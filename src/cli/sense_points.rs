@@ -30,7 +30,7 @@ pub struct SensePointsArgs {
     #[arg(long, default_value = "45deg", allow_hyphen_values = true)]
     push_angle: AngleArg,
     /// Every sample point is at least this far from every pose's boundary (world units).
-    #[arg(long, default_value_t = 0.0)]
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
     clearance: f64,
     /// Node budget of the exact minimum (branch and bound, at most 64 poses); 0 skips it.
     #[arg(long, default_value_t = 200_000)]
@@ -179,4 +179,98 @@ pub fn run(a: &SensePointsArgs, _g: &Globals) -> Result<Outcome, CliError> {
         let _ = writeln!(text, "note: {n}");
     }
     Ok(Outcome::ok(json, text))
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::cli::{dispatch, Cli};
+    use clap::Parser;
+
+    fn run(args: &[&str]) -> Result<crate::cli::Outcome, crate::cli::CliError> {
+        let mut v = vec!["tabletop", "--json", "sense", "points"];
+        v.extend_from_slice(args);
+        dispatch(&Cli::try_parse_from(v).expect("flags parse"))
+    }
+
+    #[test]
+    fn json_has_the_contract_keys_and_signatures_identify_poses() {
+        let out = run(&[
+            "--polygon",
+            "0,0 4,0 4,1 0,1",
+            "--pose",
+            "0,0,0",
+            "--pose",
+            "1,0,0",
+            "--pose",
+            "0,0,90deg",
+            "--clearance",
+            "0.05",
+        ])
+        .unwrap();
+        assert_eq!(out.code, 0);
+        let j = &out.json;
+        for key in [
+            "points",
+            "regions",
+            "poses",
+            "lower_bound",
+            "signatures",
+            "exact_minimum",
+        ] {
+            assert!(j.get(key).is_some(), "missing {key}");
+        }
+        let sigs = j["signatures"].as_array().unwrap();
+        assert_eq!(sigs.len(), 3);
+        assert_ne!(sigs[0], sigs[1]);
+        assert_ne!(sigs[1], sigs[2]);
+        assert_eq!(j["lower_bound"], 2);
+    }
+
+    #[test]
+    fn undecidable_and_bad_input_exit_codes() {
+        let same = run(&[
+            "--polygon",
+            "0,0 1,0 0,1",
+            "--pose",
+            "0,0,0",
+            "--pose",
+            "0,0,0",
+        ])
+        .unwrap();
+        assert_eq!(same.code, 1);
+        assert_eq!(same.json["indistinguishable"], serde_json::json!([0, 1]));
+        let tight = run(&[
+            "--polygon",
+            "0,0 4,0 4,1 0,1",
+            "--pose",
+            "0,0,0",
+            "--pose",
+            "0.1,0,0",
+            "--clearance",
+            "1",
+        ])
+        .unwrap();
+        assert_eq!(tight.code, 1);
+        assert!(tight.json["largest_clearance"].as_f64().unwrap() < 1.0);
+        let bad = run(&[
+            "--polygon",
+            "0,0 1,0 0,1",
+            "--pose",
+            "0,0,0",
+            "--clearance",
+            "-1",
+        ]);
+        assert_eq!(bad.unwrap_err().exit_code(), 2);
+        let none = run(&["--polygon", "0,0 1,0 0,1"]);
+        assert_eq!(none.unwrap_err().exit_code(), 2);
+    }
+
+    #[test]
+    fn corner_poses_of_a_symmetric_part_are_listed_once() {
+        let out = run(&["--polygon", "0,0 2,0 2,1 0,1", "--poses-from", "corner"]).unwrap();
+        assert_eq!(out.code, 0, "{}", out.text);
+        // A 2 × 1 rectangle has four corner poses, congruent in pairs.
+        assert_eq!(out.json["poses"].as_array().unwrap().len(), 2);
+        assert_eq!(out.json["notes"].as_array().unwrap().len(), 2);
+    }
 }
