@@ -178,7 +178,6 @@ pub(crate) fn run_trial(
     .map_err(internal)?;
     let com = sim.part_com(part);
     let path = s_path(com, setup.path_length, setup.amplitude);
-    let goal = *path.last().unwrap();
     let nominal: f64 = path.windows(2).map(|w| (w[1] - w[0]).norm()).sum::<f64>() / setup.speed;
     ctrl.start_transport(path, setup.speed, g_max)
         .map_err(internal)?;
@@ -226,7 +225,6 @@ pub(crate) fn run_trial(
             break;
         }
     }
-    let _ = goal;
     Ok(out)
 }
 

@@ -599,7 +599,9 @@ impl CageController {
     }
 
     /// One control step: reads the world, advances the reference, runs each robot's controller
-    /// and sets every robot's velocity for the next step, and reports the cage's state.
+    /// and sets every robot's velocity for the next step, and reports the cage's state (as it
+    /// is before the step). Call it exactly once before every [`SimWorld::step`]: the delays are
+    /// counted in calls, one timestep each.
     pub fn control(&mut self, sim: &mut SimWorld) -> CageStep {
         let t = sim.time();
         let all = sim.robot_centres();
