@@ -9,31 +9,35 @@ use clap::{Args, ValueEnum};
 use serde_json::{json, Value};
 use std::fmt::Write;
 
-/// The coverage diameter φ_cov of a part: the largest gap between two points that the part
-/// cannot pass through (Vongmasa & Sudsang, "Coverage Diameters of Polygons").
-///
-/// Disc robots ringed around a part cage it as long as every surface gap between neighbouring
-/// robots stays below φ_cov (Lemma 1), however the ring deforms. For a convex part φ_cov is its
-/// minimum width; a non-convex part can be narrower than its hull where it can turn through a
-/// gap. The result comes with its witness (the two boundary points at distance φ_cov where the
-/// part is tightest) and the boundary coverage that attains it: two points starting together at
-/// a vertex, moving apart along the boundary in opposite directions and meeting again, never
-/// farther apart than φ_cov.
-///
-/// With --cage R --margin M it also places the fewest robots of radius R around the part at
-/// --pose so that every surface gap is below φ_cov − M. With --svg it draws the part, its
-/// coverage diameter (dotted, as in the paper's Fig. 8), the coverage's chords, and the robots.
-///
-/// Examples:
-///
-///   tabletop coverage --polygon "0,0 60,0 60,30 0,30"
-///
-///   tabletop coverage --polygon "0,0 40,0 40,10 10,10 10,40 0,40" --cage 5 --margin 2
-///   --pose 100,100,30deg --svg l.svg
-///
-///   tabletop coverage --part worlds/parts.toml#l_bracket --json
+/// What `tabletop coverage --help` teaches, after the options.
+const GUIDE: &str = "\
+The coverage diameter φ_cov of a part is the largest gap between two points that the part cannot
+pass through (Vongmasa & Sudsang, \"Coverage Diameters of Polygons\"). Disc robots ringed around
+a part cage it as long as every surface gap between neighbouring robots (centre distance − 2r)
+stays below φ_cov (Lemma 1), however the ring deforms.
+
+For a convex part φ_cov is its minimum width. For a non-convex part it can be far smaller than
+its hull's width: an L whose arms are w wide has φ_cov = w√2, the diagonal of its corner. The
+answer comes with its witness, the two boundary points at distance φ_cov where the part is
+tightest, and the boundary coverage that attains it: two points starting together at a vertex,
+moving apart along the boundary in opposite directions and meeting again, never farther apart
+than φ_cov (JSON `states`: each state V_iE_j / E_iV_j with its closest pair a, b).
+
+With --cage R --margin M it also places the fewest robots of radius R around the part at --pose
+so that no robot touches the part and every surface gap is below φ_cov − M. With --svg it draws
+the part, its coverage diameter (dotted, as in the paper's Fig. 8), the chords of the coverage,
+and the robots with their gaps (green below φ_cov − M, orange below φ_cov, red above).
+
+Examples:
+  tabletop coverage --polygon \"0,0 60,0 60,30 0,30\"
+  tabletop coverage --part worlds/parts.toml#l_bracket --cage 4 --margin 2 --pose 0,0,20deg \\
+      --svg l_bracket.svg
+  tabletop coverage --part worlds/parts.toml#t_part --json";
+
+/// `tabletop coverage`: the coverage diameter of a part, its witness and boundary coverage, and
+/// optionally a cage of disc robots (see [`GUIDE`]).
 #[derive(Debug, Args)]
-#[command(verbatim_doc_comment)]
+#[command(after_help = GUIDE)]
 pub struct CoverageArgs {
     #[command(flatten)]
     part: PartArgs,
@@ -172,7 +176,7 @@ fn coverage_text(part: &Polygon, cov: &Coverage) -> String {
             part.convex_hull().min_width().0
         );
     }
-    let _ = write!(
+    let _ = writeln!(
         t,
         "boundary coverage: {} states, from {} to {}; graph G: {} nodes, {} edges ({:?}), {} states settled",
         cov.path.len(),
@@ -200,4 +204,66 @@ fn cage_json(cage: &caging::Cage, pose: Pose) -> Value {
         "max_gap": cage.max_gap(),
         "margin_to_phi": cage.phi_cov - cage.max_gap(),
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn args(polygon: &str, cage: Option<(f64, f64)>) -> CoverageArgs {
+        CoverageArgs {
+            part: PartArgs {
+                polygon: Some(polygon.into()),
+                part: None,
+            },
+            cage: cage.map(|c| c.0),
+            margin: cage.map(|c| c.1),
+            pose: None,
+            clearance: None,
+            svg: None,
+            graph: GraphArg::Complete,
+        }
+    }
+
+    #[test]
+    fn json_has_the_contracted_keys() {
+        let out = run(
+            &args("0,0 60,0 60,30 0,30", Some((5.0, 3.0))),
+            &Globals::default(),
+        )
+        .unwrap();
+        let j = &out.json;
+        assert_eq!(j["coverage_diameter"], 30.0);
+        assert_eq!(j["min_width"], 30.0);
+        let w = j["witness"].as_array().unwrap();
+        let (a, b) = (&w[0], &w[1]);
+        let d = ((a[0].as_f64().unwrap() - b[0].as_f64().unwrap()).powi(2)
+            + (a[1].as_f64().unwrap() - b[1].as_f64().unwrap()).powi(2))
+        .sqrt();
+        assert!((d - 30.0).abs() < 1e-12);
+        assert_eq!(j["vertices"].as_array().unwrap().len(), 4);
+        assert_eq!(j["graph"]["nodes"], 44);
+        assert_eq!(j["graph"]["paper_edges"], 96);
+        assert!(j["states"].as_array().unwrap().len() >= 2);
+        assert!(j["cage"]["max_gap"].as_f64().unwrap() < 27.0);
+    }
+
+    #[test]
+    fn bad_cage_input_is_an_input_error() {
+        let e = run(
+            &args("0,0 60,0 60,30 0,30", Some((5.0, 40.0))),
+            &Globals::default(),
+        )
+        .unwrap_err();
+        assert_eq!(e.exit_code(), 2);
+        assert!(e.to_string().contains("no cage possible"));
+        let e = run(
+            &args("0,0 60,0 60,30 0,30", Some((-1.0, 1.0))),
+            &Globals::default(),
+        )
+        .unwrap_err();
+        assert!(e.to_string().contains("radius"));
+        let e = run(&args("0,0 1,0 1,0", None), &Globals::default()).unwrap_err();
+        assert_eq!(e.exit_code(), 2);
+    }
 }

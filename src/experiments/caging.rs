@@ -1,8 +1,182 @@
-//! Experiments of this area (see the module's `experiments()` list).
+//! Pure-geometric experiments on coverage diameters and cage formation (Vongmasa & Sudsang).
+//! The Rapier transport experiment is `caging-transport`.
 
-use super::ExperimentSpec;
+use super::{ExperimentError, ExperimentParams, ExperimentResult, ExperimentSpec};
+use crate::caging::{
+    coverage_diameter, coverage_diameter_sampled, coverage_diameter_with, form_cage, Formulation,
+};
+use crate::geometry::{random, Polygon, Pose};
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use serde_json::json;
 
 /// This area's experiments.
 pub fn experiments() -> Vec<ExperimentSpec> {
-    vec![]
+    vec![
+        ExperimentSpec {
+            name: "coverage-diameter",
+            about:
+                "coverage diameter vs minimum width (convex) and a sampled oracle (non-convex); \
+                    how often the paper's graph of §IV-D is wrong",
+            run: coverage_experiment,
+        },
+        ExperimentSpec {
+            name: "cage-formation",
+            about: "fewest disc robots caging each part of worlds/parts.toml, against the lower \
+                    bound for any ring, over random poses",
+            run: cage_experiment,
+        },
+    ]
+}
+
+/// For each family of random polygons and size: the largest disagreement with the independent
+/// value (the minimum width for convex families; for star polygons the sampled oracle, as a
+/// fraction of its error bound, which must stay in [0, 1]), how often the paper's own graph
+/// (§IV-D) gives a larger value, and the mean ratio of φ_cov to the hull's minimum width.
+/// Default 100 trials a row.
+fn coverage_experiment(p: &ExperimentParams) -> Result<ExperimentResult, ExperimentError> {
+    let trials = p.trials.unwrap_or(100).max(1);
+    let mut rows = Vec::new();
+    for (family, convex) in [
+        ("hull of points in disc", true),
+        ("hull of points in square", true),
+        ("circular march", true),
+        ("star polygon", false),
+    ] {
+        for n in [6usize, 12, 24] {
+            let mut rng = ChaCha8Rng::seed_from_u64(p.seed ^ (n as u64) << 8 ^ family.len() as u64);
+            let (mut worst, mut paper_wrong, mut ratio, mut settled) = (0.0f64, 0, 0.0, 0.0);
+            for _ in 0..trials {
+                let poly: Polygon = match family {
+                    "hull of points in disc" => random::hull_of_points_in_disc(&mut rng, n, 1.0)
+                        .polygon()
+                        .clone(),
+                    "hull of points in square" => {
+                        random::hull_of_points_in_square(&mut rng, n, 2.0)
+                            .polygon()
+                            .clone()
+                    }
+                    "circular march" => random::circular_march(&mut rng, n, 1.0).polygon().clone(),
+                    _ => random::star_polygon(&mut rng, n, 0.3, 1.0),
+                };
+                let cov = coverage_diameter(&poly)
+                    .map_err(|e| ExperimentError::Internal(e.to_string()))?;
+                let w = poly.convex_hull().min_width().0;
+                if convex {
+                    worst = worst.max((cov.phi_cov - w).abs());
+                } else {
+                    let step = (poly.perimeter() / 600.0).max(1e-3);
+                    let s = coverage_diameter_sampled(&poly, step)
+                        .map_err(|e| ExperimentError::Internal(e.to_string()))?;
+                    worst = worst.max((s.value - cov.phi_cov) / s.error_bound);
+                }
+                let paper = coverage_diameter_with(&poly, Formulation::Paper)
+                    .map_err(|e| ExperimentError::Internal(e.to_string()))?;
+                if paper.phi_cov > cov.phi_cov * (1.0 + 1e-12) {
+                    paper_wrong += 1;
+                }
+                ratio += cov.phi_cov / w;
+                settled += cov.settled as f64 / (2 * poly.len() * poly.len()) as f64;
+            }
+            let t = trials as f64;
+            rows.push(json!({
+                "family": family,
+                "n": n,
+                "trials": trials,
+                "check": if convex { "max |φ_cov − min width|" } else { "max (oracle − φ_cov)/h" },
+                "worst": worst,
+                "paper graph too large %": 100.0 * paper_wrong as f64 / t,
+                "mean φ_cov / hull width": ratio / t,
+                "mean settled / 2n²": settled / t,
+            }));
+        }
+    }
+    Ok(ExperimentResult {
+        rows,
+        notes: vec![
+            "Convex rows: φ_cov must equal the minimum width (worst ≈ 1e-15). Star rows: the \
+             sampled oracle's value v satisfies φ_cov ≤ v ≤ φ_cov + h, so worst lies in [0, 1]."
+                .into(),
+            "The paper's graph lacks transitions between opposite sides of a square E_i × E_j; \
+             the percentage is how often that makes its value too large."
+                .into(),
+        ],
+    })
+}
+
+/// For each part of the parts file and robot radius r ∈ {0.1, 0.25, 0.5, 1} × φ_cov, margin
+/// 0.2 φ_cov: the fewest robots over random poses (min and max of the count), the lower bound
+/// any ring must meet, and the worst gap as a fraction of the bound. Default 20 poses a row.
+fn cage_experiment(p: &ExperimentParams) -> Result<ExperimentResult, ExperimentError> {
+    let trials = p.trials.unwrap_or(20).max(1);
+    let path = p
+        .parts_file
+        .clone()
+        .unwrap_or_else(|| "worlds/parts.toml".into());
+    let world = crate::scenario::load_world(&path)
+        .map_err(|e| ExperimentError::Input(format!("--parts {}: {e}", path.display())))?;
+    let mut rows = Vec::new();
+    let mut rng = ChaCha8Rng::seed_from_u64(p.seed);
+    for def in &world.parts {
+        let phi = coverage_diameter(&def.polygon)
+            .map_err(|e| ExperimentError::Input(format!("part {}: {e}", def.name)))?
+            .phi_cov;
+        for rf in [0.1, 0.25, 0.5, 1.0] {
+            let (r, margin) = (rf * phi, 0.2 * phi);
+            let (mut kmin, mut kmax, mut lb, mut worst) = (usize::MAX, 0, usize::MAX, 0.0f64);
+            for _ in 0..trials {
+                let pose = Pose::new(0.0, 0.0, rng.random_range(0.0..std::f64::consts::TAU));
+                let cage = form_cage(&def.polygon, pose, r, margin)
+                    .map_err(|e| ExperimentError::Internal(format!("part {}: {e}", def.name)))?;
+                kmin = kmin.min(cage.centres.len());
+                kmax = kmax.max(cage.centres.len());
+                lb = lb.min(cage.lower_bound);
+                worst = worst.max(cage.max_gap() / cage.gap_bound);
+            }
+            rows.push(json!({
+                "part": def.name,
+                "vertices": def.polygon.len(),
+                "φ_cov": phi,
+                "r/φ_cov": rf,
+                "robots min": kmin,
+                "robots max": kmax,
+                "lower bound": lb,
+                "worst gap / bound": worst,
+            }));
+        }
+    }
+    Ok(ExperimentResult {
+        rows,
+        notes: vec![
+            "margin = 0.2 φ_cov; robots on the offset curve of the part's hull, evenly spaced by \
+             arc length; the lower bound ⌊perimeter(hull)/(2r + φ_cov − margin)⌋ + 1 holds for \
+             any ring."
+                .into(),
+        ],
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn coverage_experiment_rows_meet_their_bounds() {
+        let p = ExperimentParams {
+            trials: Some(5),
+            seed: 3,
+            site_ratio: None,
+            parts_file: None,
+        };
+        let res = coverage_experiment(&p).unwrap();
+        assert_eq!(res.rows.len(), 12);
+        for row in &res.rows {
+            let worst = row["worst"].as_f64().unwrap();
+            if row["family"] == "star polygon" {
+                assert!((-1e-9..=1.0 + 1e-9).contains(&worst), "{row}");
+            } else {
+                assert!(worst < 1e-9, "{row}");
+            }
+        }
+    }
 }

@@ -4,8 +4,8 @@ use super::{Style, Svg};
 use crate::caging::{Cage, Coverage};
 use crate::geometry::{Point, Polygon, Pose};
 
-/// Most chords of the boundary coverage drawn; longer paths are thinned evenly.
-const MAX_CHORDS: usize = 160;
+/// Chords drawn along the boundary coverage, besides one at each waypoint.
+const MAX_CHORDS: usize = 60;
 
 /// An SVG of `part` at `pose` with its coverage diameter drawn as in Fig. 8 of Vongmasa & Sudsang:
 /// the witness pair joined by a dotted segment, and, faintly, chords `a b` along the boundary
@@ -53,12 +53,14 @@ pub fn coverage_svg(
     svg.title(&title);
     svg.polygon(&world, &Style::filled("#d9d9d9", 1.0, "black"));
     let steps = &coverage.path;
-    let stride = steps.len().div_ceil(MAX_CHORDS).max(1);
-    let chord = Style {
-        width: 0.6,
-        ..Style::stroke("#4a7ebb", 0.6)
-    };
-    for s in steps.iter().step_by(stride) {
+    // Chords of the motion, evenly spaced in its parameter (the motion is linear between
+    // waypoints), plus one at every waypoint.
+    let chord = Style::stroke("#4a7ebb", 0.6);
+    for k in 0..=MAX_CHORDS {
+        let (a, b) = coverage.pair_at(k as f64 / MAX_CHORDS as f64);
+        svg.line(&pose.apply(&a), &pose.apply(&b), &chord);
+    }
+    for s in steps {
         svg.line(&pose.apply(&s.a), &pose.apply(&s.b), &chord);
     }
     // The paths of the two points along the boundary.
@@ -72,6 +74,8 @@ pub fn coverage_svg(
     dotted.dash = "2 3".into();
     svg.line(&wa, &wb, &dotted);
     svg.dot(&wa, 4.0, "black").dot(&wb, 4.0, "black");
+    let mid = Point::from((wa.coords + wb.coords) / 2.0);
+    svg.text(&mid, "  φ_cov", 13.0, "black");
     let start = pose.apply(&steps[0].a);
     svg.dot(&start, 3.5, "#2f855a");
     if let Some(c) = cage {
@@ -93,5 +97,13 @@ pub fn coverage_svg(
             svg.circle(p, c.r, &Style::filled("#90cdf4", 0.8, "#2c5282"));
         }
     }
+    svg.raw(concat!(
+        r##"<text x="10" y="36" font-family="sans-serif" font-size="11" fill="#2b6cb0">"##,
+        "a (clockwise)</text>",
+        r##"<text x="100" y="36" font-family="sans-serif" font-size="11" fill="#c05621">"##,
+        "b (counterclockwise)</text>",
+        r##"<text x="240" y="36" font-family="sans-serif" font-size="11" fill="#4a7ebb">"##,
+        "chords a–b of the boundary coverage</text>\n"
+    ));
     svg.finish()
 }
