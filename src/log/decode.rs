@@ -79,6 +79,7 @@ impl LogMessage {
 /// [`decode_all`].
 pub fn read_messages(path: &Path) -> Result<Vec<LogMessage>, LogError> {
     let log = LogBytes::read(path)?;
+    log.verify_crcs()?;
     let mut out = Vec::new();
     for (index, m) in log.messages()?.enumerate() {
         let m = m.map_err(|e| log.mcap_error(&format!("read message {index}"), e))?;

@@ -20,6 +20,7 @@
 //!   channels in order of first use. Unlike the foxglove crate's own MCAP writer (which stamps
 //!   its library name and the wall clock), we write through the `mcap` crate directly.
 
+mod crc32;
 mod decode;
 mod error;
 mod json_schema;

@@ -1,6 +1,7 @@
 //! Loading a log into memory and reading its header and summary through the `mcap` crate's
 //! reader — the readers' common first step, independent of [`LogWriter`](super::LogWriter).
 
+use super::crc32::crc32;
 use super::LogError;
 use mcap::records::Record;
 use std::path::Path;
@@ -40,6 +41,42 @@ impl<'p> LogBytes<'p> {
             .ok_or_else(|| {
                 self.malformed("has no summary section (an unfinished or truncated log)")
             })
+    }
+
+    /// Checks the data-section CRC (in the data end record) and the summary CRC (in the footer),
+    /// which the `mcap` crate's readers do not verify. A zero CRC means "not computed" (MCAP
+    /// spec) and is accepted; tabletop's writer always computes both.
+    pub fn verify_crcs(&self) -> Result<(), LogError> {
+        let b = &self.bytes;
+        let footer = mcap::read::footer(b).map_err(|e| self.mcap_error("read the footer", e))?;
+        // Data end record: opcode 0x0F, u64 length 4, u32 CRC; it ends where the summary
+        // starts, or where the footer record starts if there is no summary.
+        const DATA_END_LEN: usize = 1 + 8 + 4;
+        const FOOTER_RECORD_LEN: usize = 1 + 8 + 8 + 8 + 4;
+        let magic = mcap::MAGIC.len();
+        let footer_start = b.len() - magic - FOOTER_RECORD_LEN;
+        let data_end_stop = match footer.summary_start {
+            0 => footer_start,
+            s => usize::try_from(s)
+                .ok()
+                .filter(|&s| s <= footer_start)
+                .ok_or_else(|| self.malformed("its footer points past the end of the file"))?,
+        };
+        let at = data_end_stop
+            .checked_sub(DATA_END_LEN)
+            .filter(|&at| at >= magic && b[at] == 0x0F && b[at + 1..at + 9] == 4u64.to_le_bytes())
+            .ok_or_else(|| self.malformed("has no data end record before its summary"))?;
+        let stored = u32::from_le_bytes([b[at + 9], b[at + 10], b[at + 11], b[at + 12]]);
+        if stored != 0 && stored != crc32(&b[..at]) {
+            return Err(self.malformed("fails its data-section checksum (the data is corrupt)"));
+        }
+        if footer.summary_start != 0 && footer.summary_crc != 0 {
+            let end = b.len() - magic - 4;
+            if footer.summary_crc != crc32(&b[data_end_stop..end]) {
+                return Err(self.malformed("fails its summary checksum (the summary is corrupt)"));
+            }
+        }
+        Ok(())
     }
 
     /// Every message in file order, chunk CRCs checked.

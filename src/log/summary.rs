@@ -62,6 +62,7 @@ impl LogSummary {
 /// file.
 pub fn summarize(path: &Path) -> Result<LogSummary, LogError> {
     let log = LogBytes::read(path)?;
+    log.verify_crcs()?;
     let (profile, library) = log.header()?;
     let summary = log.summary()?;
     let stats = summary

@@ -506,12 +506,18 @@ mod tests {
     use super::*;
     use serde_json::json;
 
+    /// A log path in a fresh directory (the writer creates it); callers remove it.
     fn scratch(name: &str) -> PathBuf {
-        let dir = std::env::temp_dir()
-            .join(format!("tabletop-log-unit-{}", std::process::id()))
-            .join(name);
+        let dir =
+            std::env::temp_dir().join(format!("tabletop-log-unit-{}-{name}", std::process::id()));
         let _ = std::fs::remove_dir_all(&dir);
         dir.join("log.mcap")
+    }
+
+    fn cleanup(path: &Path) {
+        if let Some(dir) = path.parent() {
+            let _ = std::fs::remove_dir_all(dir);
+        }
     }
 
     #[test]
@@ -543,7 +549,7 @@ mod tests {
             .register_json("/free", "tabletop.Free", &schema)
             .is_err());
         assert!(log.json("", 0.0, &json!(1)).is_err());
-        log.finish().unwrap();
+        cleanup(&log.finish().unwrap());
     }
 
     #[test]
@@ -571,6 +577,7 @@ mod tests {
         let s = crate::log::summarize(&path).unwrap();
         assert_eq!(s.messages, 0);
         assert_eq!((s.start, s.end), (None, None));
+        cleanup(&path);
     }
 
     #[test]

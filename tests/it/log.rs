@@ -14,14 +14,27 @@ use tabletop::log::{
     Rgba, SceneEntity,
 };
 
-/// A fresh, empty directory for one test.
-fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir()
-        .join(format!("tabletop-it-log-{}", std::process::id()))
-        .join(name);
+/// A fresh, empty directory for one test, removed when the test ends (pass or fail).
+struct Scratch(PathBuf);
+
+impl std::ops::Deref for Scratch {
+    type Target = Path;
+    fn deref(&self) -> &Path {
+        &self.0
+    }
+}
+
+impl Drop for Scratch {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_dir_all(&self.0);
+    }
+}
+
+fn scratch(name: &str) -> Scratch {
+    let dir = std::env::temp_dir().join(format!("tabletop-it-log-{}-{name}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).unwrap();
-    dir
+    Scratch(dir)
 }
 
 const ORANGE: Rgba = Rgba::rgb(0.9, 0.5, 0.1);
@@ -680,6 +693,23 @@ fn truncated_or_corrupt_logs_are_errors_not_panics() {
     flipped[mid] ^= 0x55;
     check(&flipped, "a flipped byte in a chunk");
     check(b"not an mcap file at all, just text", "text");
+    // Any single flipped byte, anywhere (header, chunks, indexes, summary, footer), is caught
+    // by one of the magic, record-structure, chunk, data-section or summary checks.
+    // (Every 23rd byte keeps the test fast; 23 is prime to the record layout.)
+    for at in (0..bytes.len())
+        .step_by(23)
+        .chain(bytes.len() - 40..bytes.len())
+    {
+        let mut b = bytes.clone();
+        b[at] ^= 0x20;
+        std::fs::write(&bad, &b).unwrap();
+        assert!(
+            summarize(&bad).is_err(),
+            "flipped byte {at} of {} not caught",
+            bytes.len()
+        );
+    }
+
     let missing = dir.join("missing.mcap");
     let e = summarize(&missing).unwrap_err();
     assert!(matches!(e, LogError::Io { .. }));
