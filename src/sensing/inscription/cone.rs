@@ -79,7 +79,7 @@ impl Cone {
         index: usize,
     ) -> Result<Cone, InscriptionError> {
         let finite = |v: &Vector| v.x.is_finite() && v.y.is_finite();
-        if !(apex.x.is_finite() && apex.y.is_finite()) || !finite(&left) || !finite(&right) {
+        if !(apex.x.is_finite() && apex.y.is_finite() && finite(&left) && finite(&right)) {
             return Err(InscriptionError::NonFinite {
                 what: format!("cone {index}"),
             });

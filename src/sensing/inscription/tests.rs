@@ -108,7 +108,7 @@ fn sweep_count(part: &ConvexPolygon, first: &Cone, rest: &[HalfPlane], scale: f6
         .map(|v| v.iter().map(|r| r * r).sum::<f64>().sqrt())
         .collect();
     let mut roots: Vec<f64> = Vec::new();
-    let mut add = |x: f64, roots: &mut Vec<f64>| {
+    let add = |x: f64, roots: &mut Vec<f64>| {
         if resid(x) <= 1e-7 * scale {
             let x = crate::geometry::wrap_angle(x);
             if !roots
