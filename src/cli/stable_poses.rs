@@ -256,8 +256,8 @@ fn corner_text(part: &Polygon, c: &CornerPoses) -> String {
     );
     let _ = writeln!(
         t,
-        "{:>3}  {:>10}  {:>12}  {:>12}  {:>12}  {:>12}  {:>22}  {:>6}  {}",
-        "#", "theta°", "x", "y", "bottom y=0", "left x=0", "basin (θ°)", "share", "congruent to"
+        "{:>3}  {:>10}  {:>12}  {:>12}  {:>12}  {:>12}  {:>22}  {:>6}  congruent to",
+        "#", "theta°", "x", "y", "bottom y=0", "left x=0", "basin (θ°)", "share"
     );
     for (i, p) in c.poses.iter().enumerate() {
         let _ = writeln!(
@@ -308,8 +308,8 @@ fn fence_text(part: &Polygon, f: &FencePoses) -> String {
     );
     let _ = writeln!(
         t,
-        "{:>3}  {:>10}  {:>12}  {:>12}  {:>12}  {:>12}  {:>22}  {:>6}  {}",
-        "#", "theta°", "x", "y", "on fence", "radius", "push from θ° in", "share", "congruent to"
+        "{:>3}  {:>10}  {:>12}  {:>12}  {:>12}  {:>12}  {:>22}  {:>6}  congruent to",
+        "#", "theta°", "x", "y", "on fence", "radius", "push from θ° in", "share"
     );
     for (i, p) in f.poses.iter().enumerate() {
         let _ = writeln!(

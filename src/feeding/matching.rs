@@ -47,7 +47,12 @@ mod tests {
     fn wrapping_and_nearest_win() {
         let poses = [Pose::new(0.0, 0.0, 0.001), Pose::new(0.0, 0.0, -0.001)];
         assert_eq!(
-            match_pose(&poses, &Pose::new(0.0, 0.0, 6.2830), 0.01, 0.1),
+            match_pose(
+                &poses,
+                &Pose::new(0.0, 0.0, std::f64::consts::TAU - 2e-4),
+                0.01,
+                0.1
+            ),
             Some(1)
         );
         assert_eq!(
