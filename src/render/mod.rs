@@ -5,6 +5,7 @@ pub mod inscription;
 pub mod sampling;
 pub mod caging;
 pub mod feeding;
+pub mod probing;
 mod svg;
 pub mod world;
 

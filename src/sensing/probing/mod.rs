@@ -9,6 +9,7 @@
 
 mod disk;
 mod error;
+mod families;
 mod identify;
 mod kit;
 mod options;
@@ -18,6 +19,7 @@ mod ring;
 
 pub use disk::Disk;
 pub use error::ProbingError;
+pub use families::Family;
 pub use identify::{identify, Identification};
 pub use options::{ProbeOptions, Tolerances};
 pub use oracle::{NoisyOracle, PolygonOracle, ProbeOracle, ProbeRecord, RecordingOracle};

@@ -91,15 +91,19 @@ pub struct ProbeOptions {
     pub max_probes: usize,
     /// Where on ∂D the first probe goes (angle about D's centre, radians).
     pub start_angle: f64,
+    /// Check the result against every reading before returning it (O(n) per probe); a
+    /// mismatch is reported as [`super::ProbingError::Inconsistent`] instead of a wrong polygon.
+    pub verify: bool,
 }
 
 impl Default for ProbeOptions {
-    /// Exact tolerances, a budget of 100 000 probes, the first probe at angle 0.
+    /// Exact tolerances, a budget of 100 000 probes, the first probe at angle 0, verification on.
     fn default() -> Self {
         ProbeOptions {
             tolerances: Tolerances::default(),
             max_probes: 100_000,
             start_angle: 0.0,
+            verify: true,
         }
     }
 }

@@ -4,7 +4,7 @@
 use super::kit::rot90;
 use super::ring::{Contradiction, Corner, Kind, Ring};
 use super::{Disk, ProbeOptions, ProbeOracle, ProbeRecord, ProbingError};
-use crate::geometry::{cross, Point, Vector};
+use crate::geometry::{cross, Containment, ConvexPolygon, Point, Vector};
 
 /// The result of [`reconstruct`].
 #[derive(Clone, Debug)]
@@ -56,7 +56,8 @@ pub fn acute_angles(vs: &[Point]) -> usize {
         .filter(|&i| {
             let a = vs[(i + n - 1) % n] - vs[i];
             let b = vs[(i + 1) % n] - vs[i];
-            a.dot(&b) > 0.0
+            // Relative slack: a right angle that rounding tilts is not acute.
+            a.dot(&b) > 1e-9 * a.norm() * b.norm()
         })
         .count()
 }
@@ -122,6 +123,7 @@ pub fn reconstruct(
         budget: opts.max_probes,
         stack: Vec::new(),
         first_edge: None,
+        verify: opts.verify,
     };
     run.go(opts.start_angle)
 }
@@ -136,6 +138,7 @@ struct Run<'o> {
     /// Phase 1 query stack: nodes whose corner changed, most recent last.
     stack: Vec<usize>,
     first_edge: Option<(usize, usize)>,
+    verify: bool,
 }
 
 /// Where a probe's disk goes in X.
@@ -214,6 +217,9 @@ impl<'o> Run<'o> {
         let vs = self.phase2()?;
         let mut vertices = vs;
         vertices.reverse(); // clockwise walk → counterclockwise
+        if self.verify {
+            self.check_against_readings(&vertices)?;
+        }
         let acute = acute_angles(&vertices);
         let bound = probe_bound(vertices.len(), acute);
         let figure = self.figure();
@@ -225,6 +231,35 @@ impl<'o> Run<'o> {
             phase1_probes: phase1,
             figure,
         })
+    }
+
+    /// A posteriori check: the reconstructed polygon must be convex and explain every reading
+    /// (to `inconsistent`); otherwise the run reports [`ProbingError::Inconsistent`] instead of
+    /// a wrong polygon. O(n) per probe.
+    fn check_against_readings(&self, vs: &[Point]) -> Result<(), ProbingError> {
+        let poly = ConvexPolygon::new(vs.to_vec()).map_err(|e| ProbingError::Inconsistent {
+            probes: self.probes.len(),
+            what: format!("the confirmed vertices do not form a convex polygon ({e})"),
+        })?;
+        for pr in &self.probes {
+            // Signed distance, so that a probe rounding onto the wrong side of ∂P compares well.
+            let b = poly.boundary_distance(&pr.point);
+            let d = if poly.containment(&pr.point) == Containment::Inside {
+                -b
+            } else {
+                b
+            };
+            if (d - pr.reading).abs() > self.tol.inconsistent {
+                return Err(ProbingError::Inconsistent {
+                    probes: self.probes.len(),
+                    what: format!(
+                        "the reconstructed polygon is at {d} from probe {} but it read {}",
+                        pr.index, pr.reading
+                    ),
+                });
+            }
+        }
+        Ok(())
     }
 
     /// Phase 1: a point of Q*, else of Q (most recently created first).

@@ -1,0 +1,73 @@
+//! A figure like Fig. 1 of Adler et al.: the known disk D, every p-disk, the condensed
+//! cp-disks' lines, the query set Q (filled dots: Q*, open: Q \ Q*) and the confirmed polygon.
+
+use super::{Style, Svg};
+use crate::geometry::{Point, Polygon};
+use crate::sensing::probing::{Disk, Reconstruction};
+
+/// Draws a reconstruction run. `truth` (the probed polygon), if given, is drawn underneath.
+///
+/// ```
+/// use tabletop::geometry::{pt, Polygon};
+/// use tabletop::render::probing::reconstruction_svg;
+/// use tabletop::sensing::probing::{reconstruct, Disk, PolygonOracle, ProbeOptions};
+/// let sq = Polygon::new(vec![pt(0.0, 0.0), pt(1.0, 0.0), pt(1.0, 1.0), pt(0.0, 1.0)]).unwrap();
+/// let r = reconstruct(&mut PolygonOracle::new(sq.clone()), Disk::new(pt(0.5, 0.5), 2.0).unwrap(),
+///                     &ProbeOptions::default()).unwrap();
+/// let svg = reconstruction_svg(&r, Some(&sq));
+/// assert!(svg.contains("<circle"));
+/// ```
+pub fn reconstruction_svg(r: &Reconstruction, truth: Option<&Polygon>) -> String {
+    let d = r.figure.disk.unwrap_or(Disk {
+        center: Point::origin(),
+        radius: 1.0,
+    });
+    let lo = Point::new(d.center.x - d.radius, d.center.y - d.radius);
+    let hi = Point::new(d.center.x + d.radius, d.center.y + d.radius);
+    let mut svg = Svg::new(lo, hi, 720.0);
+    svg.title(&format!(
+        "proximity probing: n = {}, k = {}, {} probes (bound 3.5n + k + 2 = {})",
+        r.vertices.len(),
+        r.acute,
+        r.count(),
+        r.bound
+    ));
+    svg.circle(&d.center, d.radius, &Style::stroke("#333", 1.5));
+    if let Some(t) = truth {
+        svg.polygon(t, &Style::filled("#bbb", 0.6, "none"));
+    }
+    // Every p-disk (dashed), the probe centres as small dots.
+    for p in &r.probes {
+        if p.reading > 0.0 {
+            svg.circle(&p.point, p.reading, &Style::stroke("#4a7fb5", 0.8).dashed());
+        }
+        svg.dot(&p.point, 2.0, "#4a7fb5");
+    }
+    // cp-disks still open at the end.
+    for c in &r.figure.open_disks {
+        if c.radius > 0.0 {
+            svg.circle(&c.center, c.radius, &Style::stroke("black", 1.2));
+        }
+    }
+    // Condensed cp-disks: their contact and a short stretch of L(C*).
+    let l = 0.08 * d.radius;
+    for (p, u) in &r.figure.condensed {
+        svg.line(&(p - l * u), &(p + l * u), &Style::stroke("#888", 1.0));
+        svg.dot(p, 2.5, "black");
+    }
+    // The confirmed polygon.
+    if r.vertices.len() >= 3 {
+        svg.polygon_points(&r.vertices, &Style::stroke("#c0392b", 2.0));
+    }
+    for (q, star) in &r.figure.query {
+        if *star {
+            svg.dot(q, 4.0, "#27ae60");
+        } else {
+            svg.circle(q, 0.0, &Style::stroke("#27ae60", 1.5));
+        }
+    }
+    for (i, p) in r.probes.iter().enumerate().take(40) {
+        svg.text(&p.point, &format!("{i}"), 10.0, "#4a7fb5");
+    }
+    svg.finish()
+}
