@@ -22,9 +22,11 @@ Examples:
   tabletop sense cones --polygon \"0,0 30,0 40,20 10,30\" --pose 50,40,30deg \\
       --site -40,0 --site 120,130 --noise 0.1deg --seed 7 --svg cones.svg
 
-  # Cones measured elsewhere: apex, then the left and right ray directions
-  tabletop sense cones --polygon \"0,0 30,0 40,20 10,30\" \\
-      --cone \"-40,0 0.93,0.37 0.99,-0.11\" --cone \"120,130 -0.55,-0.84 -0.84,-0.54\"
+  # Cones measured elsewhere (apex, then the left and right ray directions), read to six
+  # digits, so searched with a small angular tolerance
+  tabletop sense cones --polygon \"0,0 30,0 40,20 10,30\" --noise 0.001deg \\
+      --cone \"-40,0 0.762526,0.646958 0.913812,0.406138\" \\
+      --cone \"120,130 -0.506179,-0.862428 -0.791137,-0.611638\"
 
 A cone is what a camera at the site sees: the apex and the two outermost rays that graze the
 part. `left` is the counterclockwise-most ray as seen from the apex (the part lies to its right),
