@@ -513,6 +513,57 @@ impl Runner<'_> {
                     detail: format!("distance to each fence: {}", gaps.join(", ")),
                 }
             }
+            Expectation::StablePose {
+                part,
+                push_angle,
+                angle_tolerance,
+                position_tolerance,
+            } => {
+                let i = self.index(part);
+                let poly = &self.sim.parts[i].polygon;
+                let tol = position_tolerance.unwrap_or(1e-3 * poly.radius_about_centroid());
+                let got = self.sim.part_pose(i);
+                let what = format!(
+                    "`{part}` rests in an analytic corner stable pose (β = {:.1}°) within {:.2e} rad and {tol:.3e} units",
+                    push_angle.to_degrees(),
+                    angle_tolerance
+                );
+                match crate::feeding::corner_stable_poses(poly, *push_angle) {
+                    Err(e) => log::Expectation {
+                        what,
+                        passed: false,
+                        detail: format!("no analytic poses: {e}"),
+                    },
+                    Ok(cp) => {
+                        let list = cp.pose_list();
+                        let nearest = list
+                            .iter()
+                            .enumerate()
+                            .map(|(k, p)| {
+                                let da = angle_error(got.theta, p.theta, std::f64::consts::TAU);
+                                let dp = ((got.x - p.x).powi(2) + (got.y - p.y).powi(2)).sqrt();
+                                (k, da, dp)
+                            })
+                            .min_by(|a, b| {
+                                (a.1 / angle_tolerance + a.2 / tol)
+                                    .total_cmp(&(b.1 / angle_tolerance + b.2 / tol))
+                            });
+                        let hit = crate::feeding::match_pose(&list, &got, *angle_tolerance, tol);
+                        log::Expectation {
+                            what,
+                            passed: hit.is_some(),
+                            detail: match nearest {
+                                Some((k, da, dp)) => format!(
+                                    "final pose {got}; nearest of {} analytic poses is #{k} {}: off by {da:.2e} rad and {dp:.3e} units",
+                                    list.len(),
+                                    list[k]
+                                ),
+                                None => "the part has no stable pose".into(),
+                            },
+                        }
+                    }
+                }
+            }
             Expectation::Settled { part } => {
                 let s = self.settled[self.index(part)];
                 log::Expectation {

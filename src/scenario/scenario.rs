@@ -108,6 +108,7 @@ struct ExpectFile {
     fences: Option<Spanned<Vec<String>>>,
     tolerance: Option<Spanned<toml::Value>>,
     theta: Option<Spanned<Angle>>,
+    push_angle: Option<Spanned<Angle>>,
 }
 
 impl ExpectFile {
@@ -124,7 +125,8 @@ impl ExpectFile {
             symmetry,
             fences,
             tolerance,
-            theta
+            theta,
+            push_angle
         );
         v
     }
@@ -156,6 +158,11 @@ const EXPECT_KEYS: &[(&str, &[&str], &[&str])] = &[
         "orientation",
         &["part", "theta", "tolerance"],
         &["symmetry"],
+    ),
+    (
+        "stable_pose",
+        &["part"],
+        &["push_angle", "angle_tolerance", "position_tolerance"],
     ),
 ];
 
@@ -327,6 +334,19 @@ pub enum Expectation {
     Settled {
         /// Instance name.
         part: String,
+    },
+    /// The part rests in one of its analytic stable poses in the fence corner of DESIGN.md
+    /// (fences on y = 0 and x = 0, push along −(cos β, sin β); `feeding::corner_stable_poses`).
+    StablePose {
+        /// Instance name.
+        part: String,
+        /// The push angle β (default 45°).
+        push_angle: f64,
+        /// Angle tolerance (default 1e-3 rad).
+        angle_tolerance: f64,
+        /// Position tolerance (default 1e-3 of the part's size, its largest centroid-to-vertex
+        /// distance).
+        position_tolerance: Option<f64>,
     },
     /// The part's final orientation is within `tolerance` of `theta` modulo `symmetry`.
     Orientation {
@@ -646,6 +666,31 @@ pub fn scenario_from_source(src: &Source) -> Result<Scenario, FileError> {
                 }
             }
             "settled" => Expectation::Settled { part },
+            "stable_pose" => {
+                let push_angle = match &ex.push_angle {
+                    Some(a) => angle(a, &k("push_angle"), true)?,
+                    None => std::f64::consts::FRAC_PI_4,
+                };
+                if push_angle >= std::f64::consts::FRAC_PI_2 {
+                    let a = ex.push_angle.as_ref().unwrap();
+                    return Err(src.error(
+                        a.span(),
+                        format!("key `{}`: must lie in (0°, 90°)", k("push_angle")),
+                    ));
+                }
+                Expectation::StablePose {
+                    part,
+                    push_angle,
+                    angle_tolerance: match &ex.angle_tolerance {
+                        Some(a) => angle(a, &k("angle_tolerance"), true)?,
+                        None => 1e-3,
+                    },
+                    position_tolerance: match &ex.position_tolerance {
+                        Some(n) => Some(positive(src, n, &k("position_tolerance"))?),
+                        None => None,
+                    },
+                }
+            }
             "orientation" => Expectation::Orientation {
                 part,
                 theta: angle(ex.theta.as_ref().unwrap(), &k("theta"), false)?,

@@ -157,23 +157,45 @@ impl SimWorld {
         if scale > 0.0 {
             phys.integration_parameters.length_unit = scale;
         }
+        // Rapier's default penetration slop (0.5% of the length unit) shifts resting poses by
+        // a visible fraction of a millimetre on millimetre parts; stable poses are compared to
+        // analytic ones at 1e-3 of the part size, so keep the slop well below that.
+        phys.integration_parameters.normalized_allowed_linear_error = 2e-5;
+        // Stiffer contacts than Rapier's game-oriented defaults (30/60 Hz): a part pressed into
+        // the corner by a tray's push would otherwise sink tenths of a millimetre into the walls.
+        // The natural frequency must stay well under the step rate (240 Hz) for stability.
+        phys.integration_parameters
+            .contact_softness
+            .natural_frequency = 120.0;
+        phys.integration_parameters
+            .static_contact_softness
+            .natural_frequency = 120.0;
+        phys.integration_parameters.num_solver_iterations = 8;
         let mut fences = Vec::new();
         for f in &world.fences {
-            let d = f.to - f.from;
-            let len = d.norm();
-            let dir = d / len;
-            let right = Vector::new(dir.y, -dir.x);
-            let centre = f.from + d * 0.5 + right * (f.thickness * 0.5);
-            let angle = dir.y.atan2(dir.x);
+            // The wall behind the working face is a trapezoid that widens by `thickness` past
+            // each end, so two fences meeting at a corner leave no crack between their walls
+            // (a vertex pushed into the corner would otherwise slip into it) while the face
+            // itself keeps its length.
+            let d = (f.to - f.from).normalize();
+            let right = Vector::new(d.y, -d.x);
+            let t = f.thickness;
+            let wall = [
+                f.from,
+                f.to,
+                f.to + right * t + d * t,
+                f.from + right * t - d * t,
+            ];
             let body = if f.movable {
                 rp::RigidBodyBuilder::kinematic_velocity_based()
             } else {
                 rp::RigidBodyBuilder::fixed()
             }
-            .pose(rp::Pose::new(pt_to_rapier(&centre), angle))
             .build();
             let h = phys.bodies.insert(body);
-            let col = rp::ColliderBuilder::cuboid(len * 0.5, f.thickness * 0.5)
+            let pts: Vec<rp::Vector> = wall.iter().map(pt_to_rapier).collect();
+            let col = rp::ColliderBuilder::convex_hull(&pts)
+                .expect("a fence wall has area")
                 .friction(f.friction)
                 .friction_combine_rule(rule(f.combine))
                 .restitution(0.0)

@@ -25,7 +25,7 @@ fn transforms_hash(poses: &[(String, tabletop::geometry::Pose)]) -> u64 {
 }
 
 const SCENARIO: &str = "scenarios/corner_drop.toml";
-const GOLDEN: u64 = 0xa4be_1064_53a9_3468;
+const GOLDEN: u64 = 0x7852_5a00_8cd6_6085;
 
 fn run_once(tag: &str) -> (Vec<tabletop::log::DecodedMessage>, u64) {
     let sc = load_scenario(&root().join(SCENARIO)).unwrap();
