@@ -39,7 +39,7 @@ impl Kind {
     /// The known point of ∂P, if this cp-disk is one.
     pub fn known_point(&self) -> Option<Point> {
         match *self {
-            Kind::Disk { c, r } if r == 0.0 => Some(c),
+            Kind::Disk { c, r: 0.0 } => Some(c),
             Kind::Cond { p, .. } => Some(p),
             _ => None,
         }
