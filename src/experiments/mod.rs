@@ -4,6 +4,7 @@
 mod caging;
 mod caging_transport;
 mod feeding;
+pub mod feeding_corner;
 mod inscription;
 mod probing;
 mod sampling;
@@ -58,6 +59,7 @@ pub struct ExperimentSpec {
 pub fn registry() -> Vec<ExperimentSpec> {
     let mut v = Vec::new();
     v.extend(feeding::experiments());
+    v.extend(feeding_corner::experiments());
     v.extend(inscription::experiments());
     v.extend(sampling::experiments());
     v.extend(probing::experiments());

@@ -1,0 +1,128 @@
+//! `feeding-corner`: drop every catalogue part into the fence corner of `worlds/corner.toml` at
+//! random orientations under a tilted-tray push in Rapier, and compare where it rests with the
+//! analytic stable poses (Jia & Erdmann 1994, §3.1, Fig. 7).
+
+use super::{ExperimentError, ExperimentParams, ExperimentResult, ExperimentSpec};
+use crate::feeding::{corner_stable_poses, match_pose};
+use crate::geometry::{Pose, Vector};
+use crate::scenario::{load_world, World};
+use crate::sim::SimWorld;
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use serde_json::json;
+use std::path::Path;
+
+/// This experiment.
+pub fn experiments() -> Vec<ExperimentSpec> {
+    vec![ExperimentSpec {
+        name: "feeding-corner",
+        about: "Rapier drops of each catalogue part into the frictionless fence corner vs the analytic stable poses",
+        run: run,
+    }]
+}
+
+/// One drop's outcome.
+#[derive(Clone, Debug)]
+pub struct Drop {
+    /// The resting pose.
+    pub pose: Pose,
+    /// Index of the analytic pose it matches, if any.
+    pub matched: Option<usize>,
+    /// Whether it settled before the timeout.
+    pub settled: bool,
+}
+
+/// Drops part `name` of `world` (a corner world) once from a random pose and lets it settle.
+/// The push is `accel` toward the corner (β = 45°); tolerances as the issue states them:
+/// 1e-3 rad and 1e-3 of the part's size.
+pub fn drop_once(
+    world: &World,
+    name: &str,
+    accel: f64,
+    rng: &mut ChaCha8Rng,
+) -> Result<Drop, String> {
+    let def = world
+        .part(name)
+        .ok_or_else(|| format!("no part `{name}`"))?;
+    let size = def.polygon.radius_about_centroid();
+    let poses = corner_stable_poses(&def.polygon, std::f64::consts::FRAC_PI_4)
+        .map_err(|e| e.to_string())?
+        .pose_list();
+    let mut sim = SimWorld::new(world, 1.0 / 240.0).map_err(|e| e.to_string())?;
+    let c = def.polygon.centroid();
+    loop {
+        let theta = rng.random_range(0.0..std::f64::consts::TAU);
+        let at = Vector::new(rng.random_range(2.5..4.0), rng.random_range(2.5..4.0)) * size;
+        // Place the centroid at `at`.
+        let r = Pose::new(0.0, 0.0, theta).apply(&c);
+        let pose = Pose::new(at.x - r.x, at.y - r.y, theta);
+        if sim.add_part(name, def, pose).is_ok() {
+            break;
+        }
+    }
+    sim.set_push(0, Some(Vector::new(-1.0, -1.0).normalize() * accel));
+    let (mut slow, mut settled) = (0, false);
+    for _ in 0..(240 * 20) {
+        sim.step().map_err(|e| e.to_string())?;
+        let (v, w) = sim.part_velocity(0);
+        if v.norm() < 0.01 * size && w.abs() < 5e-4 {
+            slow += 1;
+        } else {
+            slow = 0;
+        }
+        if slow > 120 {
+            settled = true;
+            break;
+        }
+    }
+    let pose = sim.part_pose(0);
+    Ok(Drop {
+        pose,
+        matched: match_pose(&poses, &pose, 1e-3, 1e-3 * size),
+        settled,
+    })
+}
+
+fn run(p: &ExperimentParams) -> Result<ExperimentResult, ExperimentError> {
+    let trials = p.trials.unwrap_or(200);
+    let corner = Path::new("worlds/corner.toml");
+    let world = load_world(corner).map_err(|e| ExperimentError::Input(e.to_string()))?;
+    let mut rng = ChaCha8Rng::seed_from_u64(p.seed);
+    let mut rows = Vec::new();
+    for def in &world.parts {
+        let cp = corner_stable_poses(&def.polygon, std::f64::consts::FRAC_PI_4)
+            .map_err(|e| ExperimentError::Internal(e.to_string()))?;
+        let mut hits = vec![0usize; cp.poses.len()];
+        let (mut other, mut unsettled) = (0, 0);
+        let accel = if def.polygon.is_convex() {
+            4000.0
+        } else {
+            8000.0
+        };
+        for _ in 0..trials {
+            let d =
+                drop_once(&world, &def.name, accel, &mut rng).map_err(ExperimentError::Internal)?;
+            match d.matched {
+                Some(k) => hits[k] += 1,
+                None => other += 1,
+            }
+            unsettled += usize::from(!d.settled);
+        }
+        rows.push(json!({
+            "part": def.name,
+            "analytic poses": cp.poses.len(),
+            "reached": hits.iter().filter(|&&h| h > 0).count(),
+            "drops": trials,
+            "not analytic": other,
+            "unsettled": unsettled,
+            "hits per pose": hits.iter().map(|h| h.to_string()).collect::<Vec<_>>().join(" "),
+        }));
+    }
+    Ok(ExperimentResult {
+        rows,
+        notes: vec![
+            "frictionless fences (combine min), table μ = 0.3, push 4000 mm/s² (convex) or 8000 mm/s² (non-convex), dt = 1/240 s".into(),
+            "a drop matches when it rests within 1e-3 rad and 1e-3 of the part size of an analytic pose".into(),
+        ],
+    })
+}
