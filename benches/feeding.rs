@@ -6,7 +6,9 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, TAU};
 use std::hint::black_box;
-use tabletop::feeding::{PushHull, corner_stable_poses, fence_stable_poses, plan_fence_feeder, FeederConfig};
+use tabletop::feeding::{
+    corner_stable_poses, fence_stable_poses, plan_fence_feeder, FeederConfig, PushHull,
+};
 use tabletop::geometry::{random, ConvexPolygon, Point, Polygon};
 
 /// A convex 1000-gon: sorted random angles on an ellipse.
@@ -34,8 +36,12 @@ fn bench(c: &mut Criterion) {
     c.bench_function("corner_stable_poses convex 1000", |b| {
         b.iter(|| corner_stable_poses(black_box(&convex), FRAC_PI_4).unwrap())
     });
-    c.bench_function("push_hull convex 1000", |b| b.iter(|| PushHull::new(black_box(&convex))));
-    c.bench_function("is_convex 1000", |b| b.iter(|| black_box(&convex).is_convex()));
+    c.bench_function("push_hull convex 1000", |b| {
+        b.iter(|| PushHull::new(black_box(&convex)))
+    });
+    c.bench_function("is_convex 1000", |b| {
+        b.iter(|| black_box(&convex).is_convex())
+    });
     c.bench_function("corner_stable_poses star 1000", |b| {
         b.iter(|| corner_stable_poses(black_box(&star), FRAC_PI_4).unwrap())
     });

@@ -17,7 +17,7 @@ pub fn experiments() -> Vec<ExperimentSpec> {
     vec![ExperimentSpec {
         name: "feeding-corner",
         about: "Rapier drops of each catalogue part into the frictionless fence corner vs the analytic stable poses",
-        run: run,
+        run: run_experiment,
     }]
 }
 
@@ -83,7 +83,7 @@ pub fn drop_once(
     })
 }
 
-fn run(p: &ExperimentParams) -> Result<ExperimentResult, ExperimentError> {
+fn run_experiment(p: &ExperimentParams) -> Result<ExperimentResult, ExperimentError> {
     let trials = p.trials.unwrap_or(200);
     let corner = Path::new("worlds/corner.toml");
     let world = load_world(corner).map_err(|e| ExperimentError::Input(e.to_string()))?;

@@ -1,11 +1,11 @@
 //! SVG pictures of worlds, runs and results. Each area draws its figures in its own file on top
 //! of the small [`Svg`] builder.
 
-pub mod inscription;
-pub mod sampling;
 pub mod caging;
 pub mod feeding;
+pub mod inscription;
 pub mod probing;
+pub mod sampling;
 mod svg;
 pub mod world;
 

@@ -3,7 +3,7 @@
 
 mod draw;
 mod run;
-mod scenario;
+mod scenario_file;
 mod source;
 mod values;
 mod world;
@@ -12,7 +12,7 @@ pub use run::{
     angle_error, build_world, log_path, polygon_segment_distance, run_scenario, RunError,
     RunOptions, RunReport,
 };
-pub use scenario::{
+pub use scenario_file::{
     load_scenario, scenario_from_source, Action, Expectation, Placement, PoseSpec, Scenario,
 };
 pub use source::{FileError, Source};

@@ -291,7 +291,7 @@ impl Runner<'_> {
         self.sim
             .step()
             .map_err(|f: SimFault| Stop::Fault(f.to_string()))?;
-        if self.sim.steps() % self.sc.log_every as u64 == 0 {
+        if self.sim.steps().is_multiple_of(self.sc.log_every as u64) {
             self.log_poses()?;
         }
         Ok(())

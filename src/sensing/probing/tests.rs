@@ -125,7 +125,8 @@ fn noisy_readings_end_with_an_answer_or_a_typed_error() {
     let mut rng = ChaCha8Rng::seed_from_u64(5);
     for t in 0..200 {
         let fam = Family::ALL[t % Family::ALL.len()];
-        let poly = fam.sample(&mut rng, rng.random_range(3..12));
+        let n = rng.random_range(3..12);
+        let poly = fam.sample(&mut rng, n);
         let disk = Disk::around(&poly, 0.5);
         let eps = 10f64.powf(rng.random_range(-9.0..-3.0)) * disk.radius;
         let opts = ProbeOptions {

@@ -167,6 +167,7 @@ const EXPECT_KEYS: &[(&str, &[&str], &[&str])] = &[
 ];
 
 /// Checks a table's keys against its kind's lists; returns the kind.
+#[allow(clippy::too_many_arguments)]
 fn check_keys(
     src: &Source,
     table: &str,
