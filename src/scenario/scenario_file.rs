@@ -70,6 +70,7 @@ struct StepFile {
     angular_speed: Option<Spanned<Angle>>,
     hold: Option<Num>,
     timeout: Option<Num>,
+    sensors: Option<Spanned<Vec<String>>>,
 }
 
 impl StepFile {
@@ -89,7 +90,8 @@ impl StepFile {
             speed,
             angular_speed,
             hold,
-            timeout
+            timeout,
+            sensors
         );
         v
     }
@@ -138,6 +140,7 @@ const STEP_KEYS: &[(&str, &[&str], &[&str])] = &[
     ("release", &["part"], &[]),
     ("move", &["body", "velocity", "duration"], &["angular"]),
     ("wait", &["duration"], &[]),
+    ("sense_cones", &["part", "sensors"], &[]),
     (
         "settle",
         &["timeout"],
@@ -288,6 +291,15 @@ pub enum Action {
     Wait {
         /// How long.
         duration: f64,
+    },
+    /// Read the named cone sensors on a part and compute every pose consistent with the cones
+    /// (Jia & Erdmann 1994, §2.2.4, Algorithm 2); the run records whether the part's true pose
+    /// is among them. Takes no time.
+    SenseCones {
+        /// Instance name.
+        part: String,
+        /// Cone-sensor names of the world.
+        sensors: Vec<String>,
     },
     /// Run until the part (or every part) has stayed below both speeds for `hold` seconds, or
     /// `timeout` passes (then the run records a failed "settle" expectation).
@@ -583,6 +595,32 @@ pub fn scenario_from_source(src: &Source) -> Result<Scenario, FileError> {
                         None => 0.0,
                     },
                     duration: positive(src, st.duration.as_ref().unwrap(), &k("duration"))?,
+                }
+            }
+            "sense_cones" => {
+                let part = instance(st.part.as_ref().unwrap(), &k("part"))?;
+                let sensors = st.sensors.as_ref().unwrap();
+                for name in sensors.get_ref() {
+                    if !world.cone_sensors.iter().any(|c| &c.name == name) {
+                        return Err(src.error(
+                            sensors.span(),
+                            format!(
+                                "key `{}`: world `{}` has no cone sensor `{name}`",
+                                k("sensors"),
+                                world.name
+                            ),
+                        ));
+                    }
+                }
+                if sensors.get_ref().len() < 2 {
+                    return Err(src.error(
+                        sensors.span(),
+                        format!("key `{}`: name at least two cone sensors", k("sensors")),
+                    ));
+                }
+                Action::SenseCones {
+                    part,
+                    sensors: sensors.get_ref().clone(),
                 }
             }
             "wait" => Action::Wait {
