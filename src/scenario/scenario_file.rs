@@ -71,6 +71,7 @@ struct StepFile {
     hold: Option<Num>,
     timeout: Option<Num>,
     sensors: Option<Spanned<Vec<String>>>,
+    clearance: Option<Num>,
 }
 
 impl StepFile {
@@ -91,7 +92,8 @@ impl StepFile {
             angular_speed,
             hold,
             timeout,
-            sensors
+            sensors,
+            clearance
         );
         v
     }
@@ -141,6 +143,7 @@ const STEP_KEYS: &[(&str, &[&str], &[&str])] = &[
     ("move", &["body", "velocity", "duration"], &["angular"]),
     ("wait", &["duration"], &[]),
     ("sense_cones", &["part", "sensors"], &[]),
+    ("identify_points", &["part"], &["clearance"]),
     (
         "settle",
         &["timeout"],
@@ -300,6 +303,16 @@ pub enum Action {
         part: String,
         /// Cone-sensor names of the world.
         sensors: Vec<String>,
+    },
+    /// Tell the part's corner stable poses apart with point detectors (Jia & Erdmann 1994, §3):
+    /// plan sample points for the analytic poses (β = 45°), place a detector at each, read them
+    /// on the live part, identify the pose, and record whether it is the pose the part rests in.
+    /// Takes no time.
+    IdentifyPoints {
+        /// Instance name.
+        part: String,
+        /// Least distance from a detector to any pose boundary (world units; default 1).
+        clearance: f64,
     },
     /// Run until the part (or every part) has stayed below both speeds for `hold` seconds, or
     /// `timeout` passes (then the run records a failed "settle" expectation).
@@ -623,6 +636,10 @@ pub fn scenario_from_source(src: &Source) -> Result<Scenario, FileError> {
                     sensors: sensors.get_ref().clone(),
                 }
             }
+            "identify_points" => Action::IdentifyPoints {
+                part: instance(st.part.as_ref().unwrap(), &k("part"))?,
+                clearance: opt_positive(src, &st.clearance, &k("clearance"), 1.0)?,
+            },
             "wait" => Action::Wait {
                 duration: positive(src, st.duration.as_ref().unwrap(), &k("duration"))?,
             },
