@@ -7,36 +7,13 @@ use criterion::{criterion_group, criterion_main, BatchSize, Criterion};
 use std::path::Path;
 use std::time::{Duration, Instant};
 use tabletop::geometry::{Point, Pose, Vector};
-use tabletop::scenario::{load_world, PartDef, TableDef, World};
+use tabletop::scenario::{load_world, World};
 use tabletop::sim::{CageController, ControllerParams, SimWorld};
 
 const DT: f64 = 1.0 / 240.0;
 
 fn parts() -> World {
     load_world(Path::new("worlds/parts.toml")).expect("worlds/parts.toml loads")
-}
-
-fn open_world(parts: &World, def: &PartDef) -> World {
-    World {
-        path: parts.path.clone(),
-        name: "bench".into(),
-        units: parts.units.clone(),
-        gravity: parts.gravity,
-        description: String::new(),
-        table: TableDef {
-            friction: parts.table.friction,
-            bounds: None,
-        },
-        parts: vec![def.clone()],
-        fences: vec![],
-        pushers: vec![],
-        conveyors: vec![],
-        cone_sensors: vec![],
-        detectors: vec![],
-        probes: vec![],
-        robots: None,
-        warnings: vec![],
-    }
 }
 
 /// The rectangle with 10 robots of radius 6 on a circle around it, the ring moving at 40 mm/s
@@ -47,7 +24,7 @@ fn ten_robots() -> SimWorld {
         .part("rectangle")
         .expect("catalogue has a rectangle")
         .clone();
-    let mut sim = SimWorld::new(&open_world(&pw, &def), DT).unwrap();
+    let mut sim = SimWorld::new(&pw.single_part(&def), DT).unwrap();
     let part = sim
         .add_part("rectangle", &def, Pose::new(-30.0, -15.0, 0.0))
         .unwrap();
@@ -93,7 +70,7 @@ fn bench_ten_robots(c: &mut Criterion) {
 
     let pw = parts();
     let def = pw.part("rectangle").unwrap().clone();
-    let mut sim = SimWorld::new(&open_world(&pw, &def), DT).unwrap();
+    let mut sim = SimWorld::new(&pw.single_part(&def), DT).unwrap();
     let part = sim
         .add_part("rectangle", &def, Pose::new(0.0, 0.0, 0.0))
         .unwrap();

@@ -9,7 +9,7 @@
 
 use super::{ExperimentError, ExperimentParams, ExperimentResult, ExperimentSpec};
 use crate::geometry::{Point, Pose, Vector};
-use crate::scenario::{PartDef, TableDef, World};
+use crate::scenario::{PartDef, World};
 use crate::sim::{
     random_disturbance, CageController, ControllerParams, DisturbanceScale, SimWorld,
 };
@@ -119,30 +119,6 @@ pub(crate) fn s_path(start: Point, length: f64, amplitude: f64) -> Vec<Point> {
             Point::new(start.x + x, start.y + amplitude * (TAU * x / length).sin())
         })
         .collect()
-}
-
-/// A world with the one part and no fences, with the table and gravity of `parts`.
-pub(crate) fn trial_world(parts: &World, def: &PartDef) -> World {
-    World {
-        path: parts.path.clone(),
-        name: format!("caging-transport/{}", def.name),
-        units: parts.units.clone(),
-        gravity: parts.gravity,
-        description: String::new(),
-        table: TableDef {
-            friction: parts.table.friction,
-            bounds: None,
-        },
-        parts: vec![def.clone()],
-        fences: vec![],
-        pushers: vec![],
-        conveyors: vec![],
-        cone_sensors: vec![],
-        detectors: vec![],
-        probes: vec![],
-        robots: parts.robots.clone(),
-        warnings: vec![],
-    }
 }
 
 /// One trial: form, transport along the S path with `g_max = ratio · φ_cov`, disturb.
@@ -284,7 +260,7 @@ fn caging_transport(p: &ExperimentParams) -> Result<ExperimentResult, Experiment
     let worlds: Vec<World> = parts_world
         .parts
         .iter()
-        .map(|d| trial_world(&parts_world, d))
+        .map(|d| parts_world.single_part(d))
         .collect();
     let threads = std::thread::available_parallelism()
         .map_or(1, |n| n.get())
@@ -434,7 +410,7 @@ mod tests {
             let phi = crate::caging::coverage_diameter(&def.polygon)
                 .unwrap()
                 .phi_cov;
-            let world = trial_world(&pw, def);
+            let world = pw.single_part(def);
             for ratio in [0.9, 1.0] {
                 for trial in 0..2 {
                     let seed = trial_seed(11, name.len(), (ratio * 10.0) as usize, trial);
@@ -465,7 +441,7 @@ mod tests {
             let phi = crate::caging::coverage_diameter(&def.polygon)
                 .unwrap()
                 .phi_cov;
-            let world = trial_world(&pw, def);
+            let world = pw.single_part(def);
             for ratio in [0.6, 0.9] {
                 let g_max = ratio * phi;
                 let mut last = (false, f64::INFINITY);

@@ -313,6 +313,31 @@ impl World {
     pub fn fence(&self, name: &str) -> Option<&FenceDef> {
         self.fences.iter().find(|p| p.name == name)
     }
+
+    /// An open table holding only `part`: this world's gravity, table friction and robots, no
+    /// table bounds, fences, pushers, belts or sensors (for trials and benchmarks).
+    pub fn single_part(&self, part: &PartDef) -> World {
+        World {
+            path: self.path.clone(),
+            name: format!("{}/{}", self.name, part.name),
+            units: self.units.clone(),
+            gravity: self.gravity,
+            description: String::new(),
+            table: TableDef {
+                friction: self.table.friction,
+                bounds: None,
+            },
+            parts: vec![part.clone()],
+            fences: vec![],
+            pushers: vec![],
+            conveyors: vec![],
+            cone_sensors: vec![],
+            detectors: vec![],
+            probes: vec![],
+            robots: self.robots.clone(),
+            warnings: vec![],
+        }
+    }
 }
 
 /// Loads and validates a world file.
