@@ -1,6 +1,7 @@
 //! World and scenario files: serde types, loading and validation with precise errors (file,
 //! line, column, key), the timeline runner and expectations.
 
+mod actions;
 mod draw;
 mod run;
 mod scenario_file;

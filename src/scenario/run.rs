@@ -71,19 +71,19 @@ pub enum RunError {
     Log(#[from] LogError),
 }
 
-struct Runner<'a> {
-    sc: &'a Scenario,
-    sim: SimWorld,
-    log: LogWriter,
-    settled: Vec<Option<bool>>,
-    implicit: Vec<log::Expectation>,
-    interrupt: Option<&'a AtomicBool>,
-    max_steps: u64,
-    paths: Vec<Vec<Point>>,
-    rng: ChaCha8Rng,
+pub(super) struct Runner<'a> {
+    pub(super) sc: &'a Scenario,
+    pub(super) sim: SimWorld,
+    pub(super) log: LogWriter,
+    pub(super) settled: Vec<Option<bool>>,
+    pub(super) implicit: Vec<log::Expectation>,
+    pub(super) interrupt: Option<&'a AtomicBool>,
+    pub(super) max_steps: u64,
+    pub(super) paths: Vec<Vec<Point>>,
+    pub(super) rng: ChaCha8Rng,
 }
 
-enum Stop {
+pub(super) enum Stop {
     Fault(String),
     Interrupted,
     Log(LogError),
@@ -269,7 +269,7 @@ impl Runner<'_> {
         Ok(())
     }
 
-    fn log_poses(&mut self) -> Result<(), LogError> {
+    pub(super) fn log_poses(&mut self) -> Result<(), LogError> {
         let t = self.sim.time();
         for i in 0..self.sim.parts.len() {
             let c = self.sim.part_com(i);
@@ -278,7 +278,7 @@ impl Runner<'_> {
         self.log.poses(t, "world", &self.sim.body_poses())
     }
 
-    fn step(&mut self) -> Result<(), Stop> {
+    pub(super) fn step(&mut self) -> Result<(), Stop> {
         if self.sim.steps() >= self.max_steps {
             return Err(Stop::Fault(format!(
                 "the run reached its duration limit of {} s before the timeline ended",
@@ -299,11 +299,11 @@ impl Runner<'_> {
         Ok(())
     }
 
-    fn steps_for(&self, duration: f64) -> u64 {
+    pub(super) fn steps_for(&self, duration: f64) -> u64 {
         (duration / self.sc.timestep).round().max(1.0) as u64
     }
 
-    fn index(&self, name: &str) -> usize {
+    pub(super) fn index(&self, name: &str) -> usize {
         self.sim.part_index(name).expect("validated on load")
     }
 
@@ -366,178 +366,6 @@ impl Runner<'_> {
                 timeout,
             } => self.settle(part.as_deref(), *speed, *angular_speed, *hold, *timeout)?,
         }
-        Ok(())
-    }
-
-    fn sense_cones(&mut self, part: &str, sensors: &[String]) -> Result<(), Stop> {
-        use crate::sensing::inscription::{poses_from_cones, Cone, Tolerance};
-        use crate::sensing::scene::{read_cone, StaticScene};
-        use rand_distr::{Distribution, Normal};
-        let t = self.sim.time();
-        let i = self.index(part);
-        // The sensors see this part alone (one part on the table).
-        let scene = StaticScene {
-            parts: vec![self.sim.part_world_polygon(i)],
-        };
-        let mut cones = Vec::new();
-        let mut sigma: f64 = 0.0;
-        for name in sensors {
-            let s = self
-                .sc
-                .world
-                .cone_sensors
-                .iter()
-                .find(|c| &c.name == name)
-                .expect("validated on load");
-            let tan = read_cone(&scene, &s.site)
-                .map_err(|e| Stop::Fault(format!("cone sensor `{name}`: {e}")))?;
-            let mut c = Cone::from_tangents(&tan);
-            if s.noise > 0.0 {
-                sigma = sigma.max(s.noise);
-                let n = Normal::new(0.0, s.noise).expect("validated noise");
-                let (a, b) = (n.sample(&mut self.rng), n.sample(&mut self.rng));
-                c.left = crate::geometry::Pose::new(0.0, 0.0, a).rotate(&c.left);
-                c.right = crate::geometry::Pose::new(0.0, 0.0, b).rotate(&c.right);
-            }
-            self.log.json(
-                "/sensors/cones",
-                t,
-                &json!({"sensor": name, "apex": [c.apex.x, c.apex.y], "left": [c.left.x, c.left.y], "right": [c.right.x, c.right.y]}),
-            )?;
-            cones.push(c);
-        }
-        let hull = self.sim.parts[i].polygon.convex_hull();
-        let tol = if sigma > 0.0 {
-            Tolerance::angular(sigma)
-        } else {
-            Tolerance::exact()
-        };
-        let truth = self.sim.part_pose(i);
-        let what = format!(
-            "the true pose of `{part}` is among the poses consistent with cones from {}",
-            sensors.join(", ")
-        );
-        match poses_from_cones(&hull, &cones, &tol) {
-            Ok(cands) => {
-                let hit = cands.iter().position(|c| c.contains(&truth));
-                self.log.json(
-                    "/estimates",
-                    t,
-                    &json!({"method": "cones", "part": part, "count": cands.len(), "true_pose_index": hit,
-                        "poses": cands.iter().map(|c| json!({"x": c.pose.x, "y": c.pose.y, "theta": c.pose.theta, "residual": c.residual})).collect::<Vec<_>>()}),
-                )?;
-                self.log.event(
-                    t,
-                    Level::Info,
-                    "sense_cones",
-                    &format!("{} candidate poses from {} cones", cands.len(), cones.len()),
-                )?;
-                self.implicit.push(log::Expectation {
-                    what,
-                    passed: hit.is_some(),
-                    detail: format!(
-                        "{} candidates; true pose {truth} is {}",
-                        cands.len(),
-                        hit.map_or("missing".to_string(), |h| format!("candidate #{h}"))
-                    ),
-                });
-            }
-            Err(e) => {
-                self.log
-                    .event(t, Level::Error, "sense_cones", &e.to_string())?;
-                self.implicit.push(log::Expectation {
-                    what,
-                    passed: false,
-                    detail: e.to_string(),
-                });
-            }
-        }
-        Ok(())
-    }
-
-    fn identify_points(&mut self, part: &str, clearance: f64) -> Result<(), Stop> {
-        use crate::sensing::sampling::{identify, sample_points};
-        use crate::sensing::scene::{read_detector, StaticScene};
-        let t = self.sim.time();
-        let i = self.index(part);
-        let poly = self.sim.parts[i].polygon.clone();
-        let what = format!("point detectors identify the corner stable pose `{part}` rests in");
-        let analytic = match crate::feeding::corner_stable_poses(&poly, std::f64::consts::FRAC_PI_4)
-        {
-            Ok(cp) => cp.pose_list(),
-            Err(e) => {
-                self.implicit.push(log::Expectation {
-                    what,
-                    passed: false,
-                    detail: e.to_string(),
-                });
-                return Ok(());
-            }
-        };
-        let placed: Vec<crate::geometry::Polygon> =
-            analytic.iter().map(|p| poly.transformed(p)).collect();
-        let plan = match sample_points(&placed, clearance) {
-            Ok(p) => p,
-            Err(e) => {
-                self.log
-                    .event(t, Level::Error, "identify_points", &e.to_string())?;
-                self.implicit.push(log::Expectation {
-                    what,
-                    passed: false,
-                    detail: e.to_string(),
-                });
-                return Ok(());
-            }
-        };
-        let scene = StaticScene {
-            parts: vec![self.sim.part_world_polygon(i)],
-        };
-        let readings: Vec<bool> = plan
-            .points
-            .iter()
-            .map(|p| read_detector(&scene, p))
-            .collect();
-        self.log.json(
-            "/sensors/detectors",
-            t,
-            &json!({"part": part, "points": plan.points.iter().map(|p| [p.x, p.y]).collect::<Vec<_>>(), "covered": readings}),
-        )?;
-        let got = identify(&plan, &readings);
-        // The pose it actually rests in, if any: support friction can hold a part off every
-        // analytic pose (near a potential maximum, where the push's torque is small); then there
-        // is nothing to identify and the expectation says so.
-        let truth = self.sim.part_pose(i);
-        let size = poly.radius_about_centroid();
-        let rests = crate::feeding::match_pose(&analytic, &truth, 0.02, 0.02 * size);
-        self.log.json(
-            "/estimates",
-            t,
-            &json!({"method": "points", "part": part, "detectors": plan.points.len(), "poses": analytic.len(), "identified": got, "resting_pose": rests}),
-        )?;
-        self.log.event(
-            t,
-            Level::Info,
-            "identify_points",
-            &format!(
-                "{} detectors, {} poses: identified {:?}, resting in {:?}",
-                plan.points.len(),
-                analytic.len(),
-                got,
-                rests
-            ),
-        )?;
-        self.implicit.push(log::Expectation {
-            what,
-            passed: got.is_some() && got == rests,
-            detail: match rests {
-                Some(_) => format!(
-                    "{} detectors over {} analytic poses: identified {got:?}, resting in {rests:?}",
-                    plan.points.len(),
-                    analytic.len()
-                ),
-                None => format!("the part rests at {truth}, off every analytic pose (beyond 0.02 rad / 0.02 of its size): nothing to identify"),
-            },
-        });
         Ok(())
     }
 
