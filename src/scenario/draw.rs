@@ -18,6 +18,8 @@ pub mod colours {
     pub const SENSOR: Rgba = Rgba::rgb(0.80, 0.10, 0.40);
     /// Conveyor belts.
     pub const BELT: Rgba = Rgba::rgb(0.55, 0.55, 0.25);
+    /// Disc robots.
+    pub const ROBOT: Rgba = Rgba::rgb(0.30, 0.65, 0.35);
 }
 
 fn closed(points: Vec<Point>, colour: Rgba, thickness: f64) -> Polyline {

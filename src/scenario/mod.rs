@@ -9,6 +9,9 @@ mod source;
 mod values;
 mod world;
 
+pub use actions::{
+    cage_schema, disturbance_schema, CageFrame, CageTrace, CAGE_TOPIC, DISTURBANCE_TOPIC,
+};
 pub use run::{
     angle_error, build_world, log_path, polygon_segment_distance, run_scenario, RunError,
     RunOptions, RunReport,

@@ -1,6 +1,7 @@
 //! The timeline runner: builds the Rapier world, runs the actions in order, checks the
 //! expectations, and writes one MCAP log.
 
+use super::actions::{CageCheck, CageRun, DisturbRun};
 use super::draw::{body_entity, colours, static_entities};
 use super::{Action, Expectation, PoseSpec, Scenario};
 use crate::geometry::{point_segment_distance, Point, Pose};
@@ -50,6 +51,8 @@ pub struct RunReport {
     pub final_poses: Vec<(String, Pose)>,
     /// Each part's centre-of-mass path, sampled when poses were logged.
     pub trajectories: Vec<(String, Vec<Point>)>,
+    /// Each cage formed during the run: its part and robots at every logged step.
+    pub cages: Vec<super::CageTrace>,
 }
 
 /// Why a run could not start or its log could not be written.
@@ -81,6 +84,8 @@ pub(super) struct Runner<'a> {
     pub(super) max_steps: u64,
     pub(super) paths: Vec<Vec<Point>>,
     pub(super) rng: ChaCha8Rng,
+    pub(super) cages: Vec<CageRun>,
+    pub(super) disturbances: Vec<DisturbRun>,
 }
 
 pub(super) enum Stop {
@@ -173,6 +178,8 @@ pub fn run_scenario(
         max_steps: (sc.duration / sc.timestep).ceil() as u64,
         paths: vec![Vec::new(); n],
         rng: ChaCha8Rng::seed_from_u64(sc.seed ^ 0x5e45_0c0e),
+        cages: Vec::new(),
+        disturbances: Vec::new(),
     };
     let outcome = r.run();
     let (fault, interrupted) = match outcome {
@@ -215,6 +222,7 @@ pub fn run_scenario(
     let trajectories = (0..n)
         .map(|i| (r.sim.parts[i].name.clone(), std::mem::take(&mut r.paths[i])))
         .collect();
+    let cages = r.take_cage_traces();
     let log = r.log.finish()?;
     Ok(RunReport {
         name: sc.name.clone(),
@@ -227,6 +235,7 @@ pub fn run_scenario(
         steps,
         final_poses,
         trajectories,
+        cages,
     })
 }
 
@@ -290,6 +299,7 @@ impl Runner<'_> {
                 return Err(Stop::Interrupted);
             }
         }
+        self.before_step()?;
         self.sim
             .step()
             .map_err(|f: SimFault| Stop::Fault(f.to_string()))?;
@@ -358,6 +368,35 @@ impl Runner<'_> {
             }
             Action::SenseCones { part, sensors } => self.sense_cones(part, sensors)?,
             Action::IdentifyPoints { part, clearance } => self.identify_points(part, *clearance)?,
+            Action::FormCage {
+                part,
+                margin,
+                params,
+                radius,
+                friction,
+            } => self.form_cage(part, *margin, params, *radius, *friction)?,
+            Action::Transport {
+                part,
+                path,
+                speed,
+                g_max,
+                gap_ratio,
+                tolerance,
+                timeout,
+            } => self.transport(
+                part,
+                path,
+                *speed,
+                (*g_max, *gap_ratio),
+                *tolerance,
+                *timeout,
+            )?,
+            Action::Disturb {
+                part,
+                accel,
+                gust,
+                duration,
+            } => self.disturb(part, *accel, *gust, *duration)?,
             Action::Settle {
                 part,
                 speed,
@@ -567,6 +606,14 @@ impl Runner<'_> {
                         }
                     }
                 }
+            }
+            Expectation::NoEscape { part } => self.evaluate_cage(part, CageCheck::NoEscape),
+            Expectation::Caged { part } => self.evaluate_cage(part, CageCheck::Caged),
+            Expectation::MarginPositive { part } => {
+                self.evaluate_cage(part, CageCheck::MarginPositive)
+            }
+            Expectation::Arrives { part, tolerance } => {
+                self.evaluate_cage(part, CageCheck::Arrives(*tolerance))
             }
             Expectation::Settled { part } => {
                 let s = self.settled[self.index(part)];

@@ -72,6 +72,12 @@ struct StepFile {
     timeout: Option<Num>,
     sensors: Option<Spanned<Vec<String>>>,
     clearance: Option<Num>,
+    margin: Option<Num>,
+    path: Option<Spanned<Vec<Pt>>>,
+    g_max: Option<Num>,
+    gap_ratio: Option<Num>,
+    tolerance: Option<Num>,
+    gust: Option<Num>,
 }
 
 impl StepFile {
@@ -93,7 +99,13 @@ impl StepFile {
             hold,
             timeout,
             sensors,
-            clearance
+            clearance,
+            margin,
+            path,
+            g_max,
+            gap_ratio,
+            tolerance,
+            gust
         );
         v
     }
@@ -144,6 +156,13 @@ const STEP_KEYS: &[(&str, &[&str], &[&str])] = &[
     ("wait", &["duration"], &[]),
     ("sense_cones", &["part", "sensors"], &[]),
     ("identify_points", &["part"], &["clearance"]),
+    ("form_cage", &["part"], &["margin", "clearance"]),
+    (
+        "transport",
+        &["part", "path", "speed"],
+        &["g_max", "gap_ratio", "tolerance", "timeout"],
+    ),
+    ("disturb", &["part", "acceleration"], &["gust", "duration"]),
     (
         "settle",
         &["timeout"],
@@ -170,6 +189,10 @@ const EXPECT_KEYS: &[(&str, &[&str], &[&str])] = &[
         &["part"],
         &["push_angle", "angle_tolerance", "position_tolerance"],
     ),
+    ("no_escape", &["part"], &[]),
+    ("caged", &["part"], &[]),
+    ("margin_positive", &["part"], &[]),
+    ("arrives", &["part", "tolerance"], &[]),
 ];
 
 /// Checks a table's keys against its kind's lists; returns the kind.
@@ -314,6 +337,64 @@ pub enum Action {
         /// Least distance from a detector to any pose boundary (world units; default 1).
         clearance: f64,
     },
+    /// Form a cage of the world's disc robots around a part at its current pose (Vongmasa &
+    /// Sudsang, Lemma 1): the fewest robots whose surface gaps are below `φ_cov − margin`
+    /// ([`crate::sim::CageController::form`]). From then on, before every step, each robot runs
+    /// its own controller, and the run checks and logs the cage on `/cage`; a part wholly
+    /// outside the ring, or a gap at or above the controllers' bound, stops the run with a fault.
+    /// Takes no time.
+    FormCage {
+        /// Instance name.
+        part: String,
+        /// Gaps start below `φ_cov − margin` (world units; default `None`: 0.15 φ_cov, the
+        /// controllers' attraction band, so the ring starts where gap keeping begins).
+        margin: Option<f64>,
+        /// The controllers' parameters (radius, speed and delay bounds from the world's
+        /// `[robots]`; clearance from the step).
+        params: crate::sim::ControllerParams,
+        /// Robot radius (the world's `robots.radius`).
+        radius: f64,
+        /// Robot contact friction (the world's `robots.friction`).
+        friction: f64,
+    },
+    /// Carry a caged part along a path of waypoints: the formation's reference moves from its
+    /// current position through each waypoint at `speed`, the robots keep every gap below
+    /// `g_max`, and the step ends when the part's centre of mass is within `tolerance` of the
+    /// last waypoint, or after `timeout` (then the run records a failed expectation and goes on).
+    Transport {
+        /// Instance name (a part caged by an earlier `form_cage`).
+        part: String,
+        /// Waypoints.
+        path: Vec<crate::geometry::Point>,
+        /// Reference speed (world units/s).
+        speed: f64,
+        /// Gap bound the controllers keep, in world units, or (`gap_ratio`) as a multiple of
+        /// `φ_cov`; at most one is set (default: `φ_cov`).
+        g_max: Option<f64>,
+        /// The gap bound as a multiple of `φ_cov`.
+        gap_ratio: Option<f64>,
+        /// Arrival tolerance (default 5 world units).
+        tolerance: f64,
+        /// Give up after this long (default `None`: the path's length over `speed`, plus 10 s).
+        timeout: Option<f64>,
+    },
+    /// Start seeded random disturbances on a part: every `gust` seconds a new force through its
+    /// centre of mass, of magnitude uniform up to mass × `acceleration` in a uniform direction,
+    /// with the torque of that force at a lever uniform within half the part's radius
+    /// ([`crate::sim::random_disturbance`]); held for the gust. While the part is caged, the
+    /// acceleration is capped so that a gust cannot tunnel the part through a robot
+    /// ([`crate::sim::DisturbanceScale::capped`]). Lasts `duration` seconds or to the end of the
+    /// run. Takes no time.
+    Disturb {
+        /// Instance name.
+        part: String,
+        /// Largest acceleration of the centre of mass (world units/s²).
+        accel: f64,
+        /// Duration of one gust (default 0.1 s).
+        gust: f64,
+        /// How long the disturbances last (default `None`: to the end of the run).
+        duration: Option<f64>,
+    },
     /// Run until the part (or every part) has stayed below both speeds for `hold` seconds, or
     /// `timeout` passes (then the run records a failed "settle" expectation).
     Settle {
@@ -373,6 +454,32 @@ pub enum Expectation {
         /// Position tolerance (default 1e-3 of the part's size, its largest centroid-to-vertex
         /// distance).
         position_tolerance: Option<f64>,
+    },
+    /// The part was caged (a `form_cage` ran) and never got wholly outside the ring of robots
+    /// at any checked step ([`crate::sim::CageStep::released`], the escape Lemma 1 rules out).
+    NoEscape {
+        /// Instance name.
+        part: String,
+    },
+    /// At the end of the run the part is caged by Lemma 1's condition: it lies inside the
+    /// ring and every surface gap is below `φ_cov` ([`crate::caging::CageStatus::caged`]).
+    Caged {
+        /// Instance name.
+        part: String,
+    },
+    /// The margin `φ_cov − largest gap` stayed positive at every checked step since the cage
+    /// was formed.
+    MarginPositive {
+        /// Instance name.
+        part: String,
+    },
+    /// The part's centre of mass ends within `tolerance` of the last waypoint of its last
+    /// `transport`.
+    Arrives {
+        /// Instance name.
+        part: String,
+        /// Distance tolerance (world units).
+        tolerance: f64,
     },
     /// The part's final orientation is within `tolerance` of `theta` modulo `symmetry`.
     Orientation {
@@ -558,6 +665,8 @@ pub fn scenario_from_source(src: &Source) -> Result<Scenario, FileError> {
         Ok(v)
     };
     let mut timeline = Vec::new();
+    // Parts caged so far along the timeline: `transport` needs an earlier `form_cage`.
+    let mut caged: Vec<String> = Vec::new();
     for (i, s) in f.step.iter().enumerate() {
         let span = s.span();
         let st = s.get_ref();
@@ -642,6 +751,106 @@ pub fn scenario_from_source(src: &Source) -> Result<Scenario, FileError> {
             },
             "wait" => Action::Wait {
                 duration: positive(src, st.duration.as_ref().unwrap(), &k("duration"))?,
+            },
+            "form_cage" => {
+                let name = st.part.as_ref().unwrap();
+                let part = instance(name, &k("part"))?;
+                let Some(robots) = &world.robots else {
+                    return Err(src.error(
+                        span.clone(),
+                        format!(
+                            "key `{}`: world `{}` has no `[robots]` table to form a cage from",
+                            k("action"),
+                            world.name
+                        ),
+                    ));
+                };
+                if caged.contains(&part) {
+                    return Err(src.error(
+                        name.span(),
+                        format!("key `{}`: `{part}` is already caged", k("part")),
+                    ));
+                }
+                caged.push(part.clone());
+                Action::FormCage {
+                    part,
+                    margin: match &st.margin {
+                        Some(n) => Some(positive(src, n, &k("margin"))?),
+                        None => None,
+                    },
+                    params: crate::sim::ControllerParams {
+                        speed_error: robots.speed_error,
+                        max_delay: robots.max_delay,
+                        max_speed: robots.max_speed,
+                        clearance: match &st.clearance {
+                            Some(n) => Some(positive(src, n, &k("clearance"))?),
+                            None => None,
+                        },
+                        ..crate::sim::ControllerParams::default()
+                    },
+                    radius: robots.radius,
+                    friction: robots.friction,
+                }
+            }
+            "transport" => {
+                let name = st.part.as_ref().unwrap();
+                let part = instance(name, &k("part"))?;
+                if !caged.contains(&part) {
+                    return Err(src.error(
+                        name.span(),
+                        format!(
+                            "key `{}`: `{part}` is not caged; a `form_cage` step must come first",
+                            k("part")
+                        ),
+                    ));
+                }
+                let p = st.path.as_ref().unwrap();
+                if p.get_ref().is_empty() {
+                    return Err(src.error(
+                        p.span(),
+                        format!("key `{}`: give at least one waypoint [x, y]", k("path")),
+                    ));
+                }
+                let mut path = Vec::new();
+                for (j, q) in p.get_ref().iter().enumerate() {
+                    path.push(finite_pt(src, q, &format!("{}[{j}]", k("path")))?);
+                }
+                Action::Transport {
+                    part,
+                    path,
+                    speed: positive(src, st.speed.as_ref().unwrap(), &k("speed"))?,
+                    g_max: match &st.g_max {
+                        Some(n) => Some(positive(src, n, &k("g_max"))?),
+                        None => None,
+                    },
+                    gap_ratio: match (&st.gap_ratio, &st.g_max) {
+                        (Some(n), Some(_)) => {
+                            return Err(src.error(
+                                n.span(),
+                                format!(
+                                    "key `{}`: give `g_max` or `gap_ratio`, not both",
+                                    k("gap_ratio")
+                                ),
+                            ))
+                        }
+                        (Some(n), None) => Some(positive(src, n, &k("gap_ratio"))?),
+                        (None, _) => None,
+                    },
+                    tolerance: opt_positive(src, &st.tolerance, &k("tolerance"), 5.0)?,
+                    timeout: match &st.timeout {
+                        Some(n) => Some(positive(src, n, &k("timeout"))?),
+                        None => None,
+                    },
+                }
+            }
+            "disturb" => Action::Disturb {
+                part: instance(st.part.as_ref().unwrap(), &k("part"))?,
+                accel: positive(src, st.acceleration.as_ref().unwrap(), &k("acceleration"))?,
+                gust: opt_positive(src, &st.gust, &k("gust"), 0.1)?,
+                duration: match &st.duration {
+                    Some(n) => Some(positive(src, n, &k("duration"))?),
+                    None => None,
+                },
             },
             "settle" => Action::Settle {
                 part: match &st.part {
@@ -747,6 +956,13 @@ pub fn scenario_from_source(src: &Source) -> Result<Scenario, FileError> {
                     },
                 }
             }
+            "no_escape" => Expectation::NoEscape { part },
+            "caged" => Expectation::Caged { part },
+            "margin_positive" => Expectation::MarginPositive { part },
+            "arrives" => Expectation::Arrives {
+                part,
+                tolerance: length_value(src, ex.tolerance.as_ref().unwrap(), &k("tolerance"))?,
+            },
             "orientation" => Expectation::Orientation {
                 part,
                 theta: angle(ex.theta.as_ref().unwrap(), &k("theta"), false)?,

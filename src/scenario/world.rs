@@ -127,6 +127,8 @@ struct RobotsFile {
     radius: Num,
     max_speed: Option<Num>,
     friction: Option<Num>,
+    speed_error: Option<Num>,
+    max_delay: Option<Num>,
 }
 
 /// How the friction coefficients of two touching bodies combine (Rapier's rules).
@@ -258,6 +260,12 @@ pub struct RobotsDef {
     pub max_speed: f64,
     /// Contact friction (default 0).
     pub friction: f64,
+    /// Bound `e` on each robot's actuator error: its speed is its command times a gain factor
+    /// drawn (seeded) in `[1 − e, 1 + e]` (default 0.1, must lie in `[0, 1)`).
+    pub speed_error: f64,
+    /// Bound on each robot's delay in seeing the formation's reference, s: each robot's delay is
+    /// drawn (seeded) in `[0, max_delay]` (default 0.2).
+    pub max_delay: f64,
 }
 
 /// The table: support friction and extent.
@@ -580,6 +588,20 @@ pub fn world_from_source(src: &Source) -> Result<World, FileError> {
             radius: positive(src, &r.radius, "robots.radius")?,
             max_speed: opt_positive(src, &r.max_speed, "robots.max_speed", 200.0)?,
             friction: opt_nonneg(src, &r.friction, "robots.friction", 0.0)?,
+            speed_error: match &r.speed_error {
+                Some(n) if !(0.0..1.0).contains(n.get_ref()) => {
+                    return Err(src.error(
+                        n.span(),
+                        format!(
+                            "key `robots.speed_error`: must lie in [0, 1), got {}",
+                            n.get_ref()
+                        ),
+                    ))
+                }
+                Some(n) => *n.get_ref(),
+                None => 0.1,
+            },
+            max_delay: opt_nonneg(src, &r.max_delay, "robots.max_delay", 0.2)?,
         }),
     };
     let name = f.world.name.clone().unwrap_or_else(|| stem(&src.path));

@@ -461,6 +461,29 @@ impl CageController {
         self.phi_cov
     }
 
+    /// The robots' radius.
+    pub fn radius(&self) -> f64 {
+        self.r
+    }
+
+    /// The part this cage holds (its index in the sim).
+    pub fn part(&self) -> usize {
+        self.part
+    }
+
+    /// Sets the arrival tolerance ([`ControllerParams::arrival_tolerance`]) for the transports
+    /// that follow. Errors: a tolerance that is not positive and finite.
+    pub fn set_arrival_tolerance(&mut self, tolerance: f64) -> Result<(), TransportError> {
+        check(
+            "arrival_tolerance",
+            tolerance,
+            tolerance > 0.0,
+            "a finite number > 0",
+        )?;
+        self.params.arrival_tolerance = tolerance;
+        Ok(())
+    }
+
     /// The gap bound the controllers keep.
     pub fn g_max(&self) -> f64 {
         self.g_max

@@ -28,7 +28,11 @@ const SCENARIO: &str = "scenarios/corner_drop.toml";
 const GOLDEN: u64 = 0x7852_5a00_8cd6_6085;
 
 fn run_once(tag: &str) -> (Vec<tabletop::log::DecodedMessage>, u64) {
-    let sc = load_scenario(&root().join(SCENARIO)).unwrap();
+    run_file(SCENARIO, tag)
+}
+
+fn run_file(scenario: &str, tag: &str) -> (Vec<tabletop::log::DecodedMessage>, u64) {
+    let sc = load_scenario(&root().join(scenario)).unwrap();
     let dir = scratch(tag);
     let r = run_scenario(&sc, &RunOptions { log_dir: dir }, None).unwrap();
     (
@@ -46,6 +50,17 @@ fn same_scenario_twice_gives_identical_decoded_logs() {
     for (x, y) in a.iter().zip(&b) {
         assert_eq!(x, y);
     }
+    assert_eq!(ha, hb);
+}
+
+/// Seeded robot errors and delays, and seeded gusts: a caging transport repeats message for
+/// message.
+#[test]
+fn cage_transport_twice_gives_identical_decoded_logs() {
+    let (a, ha) = run_file("scenarios/cage_s_nonconvex.toml", "det-cage-a");
+    let (b, hb) = run_file("scenarios/cage_s_nonconvex.toml", "det-cage-b");
+    assert!(a.iter().any(|m| m.topic == "/cage") && a.iter().any(|m| m.topic == "/disturbance"));
+    assert_eq!(a, b);
     assert_eq!(ha, hb);
 }
 

@@ -1,6 +1,7 @@
 //! The integration tests: one binary, a module per concern.
 
 mod bad_input;
+mod cage;
 mod cli;
 mod determinism;
 mod identify;
