@@ -18,6 +18,9 @@ use std::path::PathBuf;
 /// - an MCAP log: the final poses recorded in it, over the world of the scenario it names
 ///   (`--scenario`).
 ///
+/// With `--run --snapshots N`, a scenario that forms a cage is drawn as N moments of its
+/// transport: the part and its robots with their gaps, along the path.
+///
 /// The picture has a scale bar in world units. Example:
 /// `tabletop render scenarios/corner_drop.toml --run --out corner.svg`.
 #[derive(Debug, Args)]
@@ -31,6 +34,10 @@ pub struct RenderArgs {
     /// For a scenario: simulate it and draw where the parts end.
     #[arg(long)]
     pub run: bool,
+    /// With --run, for a scenario that forms a cage: draw the part and its robots at N moments
+    /// evenly spaced over the run instead (the first cage's record).
+    #[arg(long, value_name = "N", requires = "run")]
+    pub snapshots: Option<usize>,
 }
 
 pub fn run(a: &RenderArgs, _g: &Globals) -> Result<Outcome, CliError> {
@@ -63,6 +70,9 @@ pub fn run(a: &RenderArgs, _g: &Globals) -> Result<Outcome, CliError> {
 }
 
 fn render_toml(a: &RenderArgs) -> Result<String, CliError> {
+    if a.snapshots == Some(0) {
+        return Err(CliError::Input("--snapshots: give at least 1".into()));
+    }
     let src = scenario::Source::read(&a.file).map_err(|e| CliError::Input(e.to_string()))?;
     let is_scenario = toml::from_str::<toml::Table>(&src.text)
         .map(|t| t.contains_key("scenario"))
@@ -122,6 +132,15 @@ fn render_toml(a: &RenderArgs) -> Result<String, CliError> {
     )
     .map_err(|e| CliError::Internal(e.to_string()))?;
     let _ = std::fs::remove_dir_all(&dir);
+    if let Some(n) = a.snapshots {
+        let Some(trace) = report.cages.first() else {
+            return Err(CliError::Input(format!(
+                "--snapshots: scenario `{}` forms no cage",
+                sc.name
+            )));
+        };
+        return Ok(crate::render::caging::cage_snapshots_svg(trace, n));
+    }
     let paths: Vec<Vec<crate::geometry::Point>> =
         report.trajectories.iter().map(|(_, p)| p.clone()).collect();
     let mut parts = start;

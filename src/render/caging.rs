@@ -107,3 +107,94 @@ pub fn coverage_svg(
     ));
     svg.finish()
 }
+
+/// An SVG of a caging transport from a run: the path, and at `count` moments evenly spaced over
+/// the run (the first and last included) the part and its ring of robots in one colour per
+/// moment, labelled with its time. A gap between ring neighbours at or above `0.85 φ_cov` is
+/// drawn thick, orange below `φ_cov` and red at or above it.
+///
+/// Returns a picture with only the title when the trace has no frame.
+pub fn cage_snapshots_svg(trace: &crate::scenario::CageTrace, count: usize) -> String {
+    const HUES: [&str; 6] = [
+        "#2b6cb0", "#2f855a", "#805ad5", "#b7791f", "#c05621", "#b83280",
+    ];
+    let frames = &trace.frames;
+    let r = trace.radius;
+    let mut extent: Vec<Point> = Vec::new();
+    for f in frames {
+        extent.extend_from_slice(f.part.vertices());
+        for p in &f.robots {
+            // Room for the time label above each ring.
+            extent.push(Point::new(p.x - r, p.y - r));
+            extent.push(Point::new(p.x + r, p.y + 5.0 * r));
+        }
+    }
+    for p in &trace.paths {
+        extent.extend_from_slice(p);
+    }
+    let mut svg = Svg::fitting(&extent, 900.0);
+    let picked: Vec<usize> = match (frames.len(), count) {
+        (0, _) | (_, 0) => Vec::new(),
+        (n, 1) => vec![n - 1],
+        (n, k) => {
+            let mut v: Vec<usize> = (0..k)
+                .map(|j| ((j * (n - 1)) as f64 / (k - 1) as f64).round() as usize)
+                .collect();
+            v.dedup();
+            v
+        }
+    };
+    let worst = frames.iter().map(|f| f.max_gap).fold(0.0, f64::max);
+    svg.title(&format!(
+        "`{}` carried by {} robots (r = {r}); φ_cov = {:.3}, largest gap over the run {:.3}",
+        trace.part,
+        frames.first().map_or(0, |f| f.robots.len()),
+        trace.phi_cov,
+        worst,
+    ));
+    for p in &trace.paths {
+        svg.polyline(p, &Style::stroke("#999999", 1.0).dashed());
+        if let Some(g) = p.last() {
+            svg.dot(g, 4.0, "#555555");
+        }
+    }
+    for (j, &fi) in picked.iter().enumerate() {
+        let f = &frames[fi];
+        let hue = HUES[j % HUES.len()];
+        svg.polygon(&f.part, &Style::filled(hue, 0.25, hue));
+        let k = f.robots.len();
+        for i in 0..k {
+            let (p, q) = (f.robots[i], f.robots[(i + 1) % k]);
+            let d = (q - p).norm();
+            if d <= 2.0 * r {
+                continue;
+            }
+            let u = (q - p) / d;
+            let gap = d - 2.0 * r;
+            let style = if gap < 0.85 * trace.phi_cov {
+                Style::stroke(hue, 0.8)
+            } else if gap < trace.phi_cov {
+                Style::stroke("#dd6b20", 2.5)
+            } else {
+                Style::stroke("#c53030", 2.5)
+            };
+            svg.line(&(p + u * r), &(q - u * r), &style);
+        }
+        for p in &f.robots {
+            svg.circle(p, r, &Style::filled(hue, 0.45, hue));
+        }
+        let top = f
+            .robots
+            .iter()
+            .map(|p| p.y + r)
+            .fold(f64::NEG_INFINITY, f64::max);
+        let cx = f.robots.iter().map(|p| p.x).sum::<f64>() / k.max(1) as f64;
+        svg.text(
+            &Point::new(cx, top + 2.0 * r),
+            &format!("t = {:.2} s", f.time),
+            13.0,
+            hue,
+        );
+    }
+    svg.finish()
+}
