@@ -116,7 +116,7 @@ pub fn embed_prepared(
             raw.push(Pose::new(t.x, t.y, wrap_angle(theta)));
         }
     }
-    let cons: Vec<Constraint> = h.iter().map(|&h| Constraint { h, apex: None }).collect();
+    let cons: Vec<Constraint> = h.iter().map(|&h| Constraint::new(h, None)).collect();
     let tol = Tolerance::exact();
     let found: Vec<PoseCandidate> = raw
         .into_iter()

@@ -79,8 +79,12 @@ pub fn poses_from_cones_prepared(
         .fold(0.0, f64::max);
     let scale = part.radius + spread;
 
-    let pair: Vec<Constraint> = [c1, c2].iter().flat_map(constraints_of).collect();
     let all: Vec<Constraint> = cones.iter().flat_map(constraints_of).collect();
+    let pair: Vec<Constraint> = if second == 1 && cones.len() == 2 {
+        all.clone()
+    } else {
+        [c1, c2].iter().flat_map(constraints_of).collect()
+    };
     let gate = gate_for(part, &[c1, c2], tol, scale);
     let mut raw = Vec::new();
     candidates(part, &c1, &c2, gate, &mut raw);
@@ -157,14 +161,8 @@ fn to_candidate(r: super::robust::Refined) -> PoseCandidate {
 pub(crate) fn constraints_of(c: &Cone) -> [Constraint; 2] {
     let [l, r] = c.half_planes();
     [
-        Constraint {
-            h: l,
-            apex: Some(c.apex),
-        },
-        Constraint {
-            h: r,
-            apex: Some(c.apex),
-        },
+        Constraint::new(l, Some(c.apex)),
+        Constraint::new(r, Some(c.apex)),
     ]
 }
 

@@ -53,7 +53,7 @@ impl PreparedPart {
     /// `[nu[k−1], nu[k]]` holds `beta`. O(log n) binary search on the sorted normal angles
     /// (Jia & Erdmann 1994, §2.2.4, Step 3: the supporting cone by binary search).
     pub fn support_vertex_at(&self, beta: f64) -> usize {
-        let b = self.nu[0] + wrap_angle(beta - self.nu[0]);
+        let b = self.nu[0] + wrap_near(beta - self.nu[0]);
         let k = self.nu.partition_point(|&x| x < b);
         if k == self.nu.len() {
             0
@@ -66,9 +66,27 @@ impl PreparedPart {
     /// found in O(log n). The neighbours are also compared, which makes the answer exact to
     /// rounding even when `beta` falls on a breakpoint.
     pub fn support(&self, theta: f64, n: &Vector) -> (f64, usize) {
-        let beta = n.y.atan2(n.x) - theta;
-        let k0 = self.support_vertex_at(beta);
+        self.support_at_angle(theta, n, n.y.atan2(n.x))
+    }
+
+    /// [`PreparedPart::support`] with the direction angle of `n` already known.
+    #[inline]
+    pub(crate) fn support_at_angle(&self, theta: f64, n: &Vector, angle: f64) -> (f64, usize) {
         let (s, c) = theta.sin_cos();
+        self.support_sc(theta, (s, c), n, angle)
+    }
+
+    /// [`PreparedPart::support`] with `(sin θ, cos θ)` and the direction angle of `n` known
+    /// (one evaluation of several constraints at the same θ shares them).
+    #[inline]
+    pub(crate) fn support_sc(
+        &self,
+        theta: f64,
+        (s, c): (f64, f64),
+        n: &Vector,
+        angle: f64,
+    ) -> (f64, usize) {
+        let k0 = self.support_vertex_at(angle - theta);
         let len = self.len();
         let val = |k: usize| c * self.v[k].dot(n) + s * self.jv[k].dot(n);
         let mut best = (val(k0), k0);
@@ -105,6 +123,22 @@ impl PreparedPart {
     }
 }
 
+/// `x` wrapped into `[0, 2π)` by adding or subtracting 2π: for the few-turn arguments of the
+/// support searches this avoids a floating-point remainder (a library call) per search.
+#[inline]
+fn wrap_near(mut x: f64) -> f64 {
+    if x.is_nan() || x.abs() >= 8.0 * TAU {
+        return wrap_angle(x);
+    }
+    while x < 0.0 {
+        x += TAU;
+    }
+    while x >= TAU {
+        x -= TAU;
+    }
+    x
+}
+
 /// A maximal orientation interval over which every constraint keeps its supporting vertex.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Cell<const K: usize> {
@@ -122,39 +156,114 @@ pub struct Cell<const K: usize> {
 /// (Claim 1, K = 4; Theorem 1, K = 3). Empty cells (simultaneous breakpoints, Algorithm 1's
 /// Case 3) are skipped. At most `K·n + 1` cells; the first and last share their vertices.
 pub fn cells<const K: usize>(part: &PreparedPart, alphas: [f64; K]) -> Vec<Cell<K>> {
-    let lists: Vec<Vec<(f64, usize)>> = alphas.iter().map(|&a| part.breakpoints(a)).collect();
-    let mut vertex = [0usize; K];
-    for (j, a) in alphas.iter().enumerate() {
-        vertex[j] = part.support_vertex_at(*a);
-    }
-    let mut ptr = [0usize; K];
     let mut out = Vec::with_capacity(K * part.len() + 1);
-    let mut lo = 0.0;
-    loop {
-        // The next breakpoint among the lists.
-        let mut next: Option<(f64, usize)> = None;
-        for j in 0..K {
-            if let Some(&(t, _)) = lists[j].get(ptr[j]) {
-                if next.is_none_or(|(bt, _)| t < bt) {
-                    next = Some((t, j));
+    out.extend(Cells::new(part, alphas));
+    out
+}
+
+/// One direction's breakpoints, generated in increasing θ without building the list: the
+/// `c`-th is at `base − nu[k]` (plus 2π once the sequence has wrapped past vertex 0), where
+/// `base` is the direction's angle unwrapped into `[nu[0], nu[0] + 2π)` and the support passes
+/// to vertex `k`, counting down from `k0`, the last normal at or before `base`.
+#[derive(Clone, Copy, Debug)]
+struct Stream {
+    base: f64,
+    k0: usize,
+    c: usize,
+}
+
+impl Stream {
+    fn new(part: &PreparedPart, alpha: f64) -> Stream {
+        let base = part.nu[0] + wrap_near(alpha - part.nu[0]);
+        // nu[0] ≤ base, so at least one normal is at or before it.
+        let k0 = part.nu.partition_point(|&x| x <= base) - 1;
+        Stream { base, k0, c: 0 }
+    }
+
+    /// The next breakpoint `(θ, vertex after)` without consuming it.
+    #[inline]
+    fn peek(&self, nu: &[f64]) -> Option<(f64, usize)> {
+        let n = nu.len();
+        if self.c >= n {
+            return None;
+        }
+        Some(if self.c <= self.k0 {
+            let k = self.k0 - self.c;
+            (self.base - nu[k], k)
+        } else {
+            let k = n + self.k0 - self.c;
+            (self.base - (nu[k] - TAU), k)
+        })
+    }
+}
+
+/// The cells of [`cells`] as an iterator (no allocation).
+pub(crate) struct Cells<'a, const K: usize> {
+    nu: &'a [f64],
+    streams: [Stream; K],
+    heads: [f64; K],
+    vertex: [usize; K],
+    lo: f64,
+    done: bool,
+}
+
+impl<'a, const K: usize> Cells<'a, K> {
+    pub(crate) fn new(part: &'a PreparedPart, alphas: [f64; K]) -> Self {
+        let streams = alphas.map(|a| Stream::new(part, a));
+        let heads = streams.map(|s| s.peek(&part.nu).map_or(f64::INFINITY, |(t, _)| t));
+        Cells {
+            nu: &part.nu,
+            streams,
+            heads,
+            vertex: alphas.map(|a| part.support_vertex_at(a)),
+            lo: 0.0,
+            done: false,
+        }
+    }
+}
+
+impl<const K: usize> Iterator for Cells<'_, K> {
+    type Item = Cell<K>;
+
+    #[inline]
+    fn next(&mut self) -> Option<Cell<K>> {
+        while !self.done {
+            // The next breakpoint among the streams (the lowest index wins ties).
+            let mut j = 0;
+            for i in 1..K {
+                if self.heads[i] < self.heads[j] {
+                    j = i;
                 }
             }
-        }
-        let Some((t, j)) = next else {
-            if lo < TAU {
-                out.push(Cell {
-                    lo,
-                    hi: TAU,
-                    vertex,
-                });
+            let t = self.heads[j];
+            if t == f64::INFINITY {
+                self.done = true;
+                if self.lo < TAU {
+                    return Some(Cell {
+                        lo: self.lo,
+                        hi: TAU,
+                        vertex: self.vertex,
+                    });
+                }
+                return None;
             }
-            return out;
-        };
-        if t > lo {
-            out.push(Cell { lo, hi: t, vertex });
-            lo = t;
+            let (_, k) = self.streams[j].peek(self.nu).expect("a finite head");
+            self.streams[j].c += 1;
+            self.heads[j] = self.streams[j]
+                .peek(self.nu)
+                .map_or(f64::INFINITY, |(t, _)| t);
+            let before = self.vertex;
+            self.vertex[j] = k;
+            if t > self.lo {
+                let cell = Cell {
+                    lo: self.lo,
+                    hi: t,
+                    vertex: before,
+                };
+                self.lo = t;
+                return Some(cell);
+            }
         }
-        vertex[j] = lists[j][ptr[j]].1;
-        ptr[j] += 1;
+        None
     }
 }

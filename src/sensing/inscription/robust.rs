@@ -118,15 +118,32 @@ impl PoseCandidate {
 pub(crate) struct Constraint {
     pub h: HalfPlane,
     pub apex: Option<Point>,
+    /// The direction angle of `h.normal`, computed once (the support search needs it at
+    /// every evaluation).
+    pub angle: f64,
+}
+
+impl Constraint {
+    pub(crate) fn new(h: HalfPlane, apex: Option<Point>) -> Constraint {
+        Constraint {
+            h,
+            apex,
+            angle: h.normal_angle(),
+        }
+    }
 }
 
 /// Residuals and a Jacobian row: `r = max_k ⟨R(θ) v_k + t, n⟩ − c`.
-fn residual_row(part: &PreparedPart, c: &Constraint, p: &Pose) -> (f64, [f64; 3], usize) {
+fn residual_row(
+    part: &PreparedPart,
+    c: &Constraint,
+    p: &Pose,
+    (s, co): (f64, f64),
+) -> (f64, [f64; 3], usize) {
     let n = c.h.normal;
-    let (val, k) = part.support(p.theta, &n);
+    let (val, k) = part.support_sc(p.theta, (s, co), &n, c.angle);
     let r = val + p.x * n.x + p.y * n.y - c.h.offset;
     // d/dθ ⟨R(θ) v, n⟩ = ⟨R(θ) J v, n⟩ = ⟨−sin θ v + cos θ J v, n⟩.
-    let (s, co) = p.theta.sin_cos();
     let dth = -s * part.v[k].dot(&n) + co * part.jv[k].dot(&n);
     (r, [dth, n.x, n.y], k)
 }
@@ -155,7 +172,7 @@ fn sigmas(
             }
             let rho = match c.apex {
                 Some(o) => {
-                    let (_, _, k) = residual_row(part, c, p);
+                    let (_, _, k) = residual_row(part, c, p, p.theta.sin_cos());
                     let x = part.placed(p, k);
                     (x - o.coords).norm()
                 }
@@ -181,8 +198,9 @@ pub(crate) fn refine(
         let mut jtr = Vector3::zeros();
         let mut cost = 0.0;
         let mut rmax: f64 = 0.0;
+        let sc = p.theta.sin_cos();
         for (c, s) in cons.iter().zip(&sig) {
-            let (r, row, _) = residual_row(part, c, p);
+            let (r, row, _) = residual_row(part, c, p, sc);
             let j = Vector3::new(row[0] / s, row[1] / s, row[2] / s);
             let rw = r / s;
             jtj += j * j.transpose();

@@ -2,7 +2,7 @@
 //! Claim 1 and Corollary 1).
 
 use super::locus::WedgeSolver;
-use super::prepared::{cells, PreparedPart};
+use super::prepared::{Cells, PreparedPart};
 use super::Cone;
 use crate::geometry::{wrap_angle, Pose, Vector};
 
@@ -35,7 +35,8 @@ pub(crate) fn candidates(part: &PreparedPart, c1: &Cone, c2: &Cone, g: Gate, out
     let s1 = WedgeSolver::new(&l1, &r1);
     let s2 = WedgeSolver::new(&l2, &r2);
     let w = c2.apex - c1.apex;
-    let wn = w.norm();
+    let wn = w.norm().max(f64::MIN_POSITIVE);
+    let inv_wn = 1.0 / wn;
     let alphas = [
         l1.normal_angle(),
         r1.normal_angle(),
@@ -44,7 +45,7 @@ pub(crate) fn candidates(part: &PreparedPart, c1: &Cone, c2: &Cone, g: Gate, out
     ];
     let mut cache1 = (usize::MAX, usize::MAX, Vector::zeros(), Vector::zeros());
     let mut cache2 = cache1;
-    for cell in cells(part, alphas) {
+    for cell in Cells::new(part, alphas) {
         let [i1, j1, i2, j2] = cell.vertex;
         if (cache1.0, cache1.1) != (i1, j1) {
             let (a, b) = s1.coefficients(part, i1, j1);
@@ -58,8 +59,17 @@ pub(crate) fn candidates(part: &PreparedPart, c1: &Cone, c2: &Cone, g: Gate, out
         let d2 = cache1.3 - cache2.3;
         let p = d1.norm_squared();
         let r = d2.norm_squared();
-        // |D u| ≤ ‖D‖_F: the curves stay apart on this cell.
-        if wn > (p + r).sqrt() + g.gate {
+        // A cheap exact exclusion before the eigen solve: for unit u and u* = D⁻¹w,
+        // |Du − w| = |D(u − u*)| ≥ σ₂ |1 − |u*|| ≥ ||det D| − |adj(D) w|| / ‖D‖_F (by continuity
+        // also for singular D). So no candidate of this cell passes the gate when
+        // ||det D| − |adj(D) w|| > gate ‖D‖_F; `g_bound` ≥ gate ‖D‖_F by AM–GM
+        // (√x ≤ (x/c + c)/2 for any c > 0, here c = |w|), so the test needs no square root.
+        let det = (d1.x * d2.y - d1.y * d2.x).abs();
+        let adj = Vector::new(d2.y * w.x - d2.x * w.y, d1.x * w.y - d1.y * w.x);
+        let a2 = adj.norm_squared();
+        let g_bound = 0.5 * g.gate * ((p + r) * inv_wn + wn);
+        let (hi, lo) = (det + g_bound, det - g_bound);
+        if a2 > hi * hi || (lo > 0.0 && a2 < lo * lo) {
             continue;
         }
         let q = d1.dot(&d2);
