@@ -1,6 +1,8 @@
 //! `tabletop render`.
 
 use super::{CliError, Globals, Outcome};
+use crate::geometry::Point;
+use crate::render::log::{draw_log_scene, LogScene, LogView};
 use crate::render::world::{catalogue, draw_world, PlacedPart};
 use crate::render::Style;
 use crate::scenario::{self, RunOptions};
@@ -15,11 +17,15 @@ use std::path::PathBuf;
 /// - a scenario file: the world with every part at its starting pose (random placements drawn
 ///   with the scenario's seed, as `run` would); with `--run`, the scenario is simulated and the
 ///   final poses are drawn solid over the dashed starting poses, with each part's path;
-/// - an MCAP log: the final poses recorded in it, over the world of the scenario it names
-///   (`--scenario`).
+/// - an MCAP log (`.mcap`): the scene the run drew on `/scene` as it stood at the end (or at
+///   `--at SECONDS`): fences, sensors, parts at their last `/tf` poses (dashed where they
+///   started, with the path of their centroid), and what sensing actions drew, such as cone rays,
+///   locus curves and candidate poses. `--focus` crops to a rectangle, `--hide` leaves out
+///   entities by id prefix (e.g. `--hide cones/cam_east+cam_noisy`).
 ///
-/// The picture has a scale bar in world units. Example:
-/// `tabletop render scenarios/corner_drop.toml --run --out corner.svg`.
+/// The picture has a scale bar in world units. Examples:
+/// `tabletop render scenarios/corner_drop.toml --run --out corner.svg`,
+/// `tabletop render logs/corner_cones.mcap --focus 0,0,120,120 --out cones.svg`.
 #[derive(Debug, Args)]
 pub struct RenderArgs {
     /// A world file, a scenario file, or an MCAP log.
@@ -31,6 +37,18 @@ pub struct RenderArgs {
     /// For a scenario: simulate it and draw where the parts end.
     #[arg(long)]
     pub run: bool,
+    /// For a log: draw the scene as it stood at this simulation time (seconds).
+    #[arg(long, value_name = "SECONDS")]
+    pub at: Option<f64>,
+    /// For a log: draw only the world rectangle X0,Y0,X1,Y1.
+    #[arg(long, value_name = "X0,Y0,X1,Y1", allow_hyphen_values = true)]
+    pub focus: Option<String>,
+    /// For a log: leave out the scene entities whose id starts with PREFIX (repeatable).
+    #[arg(long, value_name = "PREFIX")]
+    pub hide: Vec<String>,
+    /// For a log: the picture's caption.
+    #[arg(long, value_name = "TEXT")]
+    pub title: Option<String>,
 }
 
 pub fn run(a: &RenderArgs, _g: &Globals) -> Result<Outcome, CliError> {
@@ -39,17 +57,19 @@ pub fn run(a: &RenderArgs, _g: &Globals) -> Result<Outcome, CliError> {
         .clone()
         .unwrap_or_else(|| a.file.with_extension("svg"));
     let ext = a.file.extension().and_then(|e| e.to_str()).unwrap_or("");
+    if ext != "mcap"
+        && (a.at.is_some() || a.focus.is_some() || !a.hide.is_empty() || a.title.is_some())
+    {
+        return Err(CliError::Input(
+            "--at, --focus, --hide and --title apply to a log (.mcap)".into(),
+        ));
+    }
     let svg = match ext {
         "toml" => render_toml(a)?,
-        "mcap" => {
-            return Err(CliError::Input(format!(
-                "{}: to draw a log, render its scenario with --run (logs are drawn by Foxglove: File > Open local file)",
-                a.file.display()
-            )))
-        }
+        "mcap" => render_log(a)?,
         _ => {
             return Err(CliError::Input(format!(
-                "{}: expected a .toml world or scenario file",
+                "{}: expected a .toml world or scenario file, or an .mcap log",
                 a.file.display()
             )))
         }
@@ -59,6 +79,70 @@ pub fn run(a: &RenderArgs, _g: &Globals) -> Result<Outcome, CliError> {
     Ok(Outcome::ok(
         json!({"svg": out.display().to_string()}),
         format!("wrote {}", out.display()),
+    ))
+}
+
+/// `--focus X0,Y0,X1,Y1` as a rectangle with `x0 < x1`, `y0 < y1`.
+fn parse_focus(s: &str) -> Result<(Point, Point), CliError> {
+    let bad = |why: &str| CliError::Input(format!("--focus `{s}`: {why}"));
+    let v: Vec<f64> = s
+        .split(',')
+        .map(|t| t.trim().parse::<f64>())
+        .collect::<Result<_, _>>()
+        .map_err(|_| bad("expected four numbers X0,Y0,X1,Y1"))?;
+    let [x0, y0, x1, y1] = v[..] else {
+        return Err(bad("expected four numbers X0,Y0,X1,Y1"));
+    };
+    if !v.iter().all(|x| x.is_finite()) {
+        return Err(bad("the numbers must be finite"));
+    }
+    if !(x0 < x1 && y0 < y1) {
+        return Err(bad("need X0 < X1 and Y0 < Y1"));
+    }
+    Ok((Point::new(x0, y0), Point::new(x1, y1)))
+}
+
+fn render_log(a: &RenderArgs) -> Result<String, CliError> {
+    if a.run {
+        return Err(CliError::Input("--run needs a scenario file".into()));
+    }
+    let focus = a.focus.as_deref().map(parse_focus).transpose()?;
+    if let Some(t) = a.at {
+        if !(t.is_finite() && t >= 0.0) {
+            return Err(CliError::Input(format!(
+                "--at {t}: expected a time in seconds ≥ 0"
+            )));
+        }
+    }
+    let messages =
+        crate::log::read_messages(&a.file).map_err(|e| CliError::Input(e.to_string()))?;
+    let scene = LogScene::replay(&messages, a.at);
+    if scene.entities.is_empty() {
+        return Err(CliError::Input(format!(
+            "{}: the log draws nothing on /scene{}",
+            a.file.display(),
+            a.at.map_or(String::new(), |t| format!(" up to --at {t}"))
+        )));
+    }
+    let name = a
+        .file
+        .file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    let title = a.title.clone().unwrap_or_else(|| {
+        format!(
+            "log `{name}` at t = {:.3} s: parts at their last logged poses (dashed: start, path)",
+            scene.end
+        )
+    });
+    Ok(draw_log_scene(
+        &scene,
+        &LogView {
+            at: a.at,
+            focus,
+            hide: a.hide.clone(),
+            title: Some(title),
+        },
     ))
 }
 

@@ -4,6 +4,7 @@
 pub mod caging;
 pub mod feeding;
 pub mod inscription;
+pub mod log;
 pub mod probing;
 pub mod sampling;
 mod svg;

@@ -187,3 +187,162 @@ fn sigkill_leaves_no_file_at_the_final_path() {
     child.wait().unwrap();
     assert!(!logs.join("long_wait.mcap").exists());
 }
+
+/// `render LOG.mcap` draws the scene a run logged. The corner_cones run is drawn from its log
+/// alone: the fences and camera sites the runner drew, the part at its last pose, and the cone
+/// rays and candidate outlines the `sense_cones` action drew. The log's own records are the
+/// oracle: each drawn ray starts at the camera's site and runs along the direction logged on
+/// `/sensors/cones`, and the candidate that holds the true pose outlines the part's body entity
+/// placed by its last `/tf` transform.
+#[test]
+fn render_draws_a_log_with_its_cone_rays_and_candidates() {
+    use tabletop::log::{read_messages, Body};
+    let dir = scratch("render-log");
+    let out = tabletop(&[
+        "run",
+        "scenarios/corner_cones.toml",
+        "--log-dir",
+        dir.to_str().unwrap(),
+        "--quiet",
+    ]);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let log = dir.join("corner_cones.mcap");
+    let msgs = read_messages(&log).unwrap();
+
+    // The rays on /scene against the readings on /sensors/cones.
+    let readings: Vec<&serde_json::Value> = msgs
+        .iter()
+        .filter(|m| m.topic == "/sensors/cones")
+        .filter_map(|m| match &m.body {
+            Body::Json(v) => Some(v),
+            _ => None,
+        })
+        .collect();
+    let entities: Vec<_> = msgs
+        .iter()
+        .filter_map(|m| match &m.body {
+            Body::SceneUpdate(u) => Some(u.entities.clone()),
+            _ => None,
+        })
+        .flatten()
+        .collect();
+    let ray_entities: Vec<_> = entities
+        .iter()
+        .filter(|e| e.id.starts_with("cones/") && e.id.ends_with("/rays"))
+        .collect();
+    assert_eq!(ray_entities.len(), readings.len(), "one ray pair a reading");
+    for (e, r) in ray_entities.iter().zip(&readings) {
+        assert_eq!(e.frame_id, "world");
+        assert!(e.id.contains(r["sensor"].as_str().unwrap()), "{}", e.id);
+        assert_eq!(e.lines.len(), 2, "two rays");
+        for (line, key) in e.lines.iter().zip(["left", "right"]) {
+            let (a, b) = (&line.points[0], &line.points[1]);
+            assert!((a.x - r["apex"][0].as_f64().unwrap()).abs() < 1e-9);
+            assert!((a.y - r["apex"][1].as_f64().unwrap()).abs() < 1e-9);
+            let (dx, dy) = (r[key][0].as_f64().unwrap(), r[key][1].as_f64().unwrap());
+            let cross = (b.x - a.x) * dy - (b.y - a.y) * dx;
+            let dot = (b.x - a.x) * dx + (b.y - a.y) * dy;
+            assert!(
+                dot > 0.0 && cross.abs() < 1e-9 * dot,
+                "{key} ray of {}",
+                e.id
+            );
+        }
+    }
+    // The true candidate (green) of the exact pair outlines the body at its last transform.
+    let cands = entities
+        .iter()
+        .find(|e| e.id == "cones/cam_east+cam_north/candidates")
+        .expect("the exact pair's candidates are drawn");
+    let body = entities
+        .iter()
+        .find(|e| e.id == "body/random_convex_a")
+        .unwrap();
+    let tf = msgs
+        .iter()
+        .rev()
+        .filter_map(|m| match &m.body {
+            Body::FrameTransforms(t) => t
+                .transforms
+                .iter()
+                .find(|t| t.child_frame_id == "random_convex_a")
+                .cloned(),
+            _ => None,
+        })
+        .next()
+        .unwrap();
+    let (tx, ty) = (
+        tf.translation.as_ref().unwrap().x,
+        tf.translation.as_ref().unwrap().y,
+    );
+    let q = tf.rotation.unwrap();
+    let th = 2.0 * q.z.atan2(q.w);
+    let placed: Vec<(f64, f64)> = body.lines[0]
+        .points
+        .iter()
+        .map(|p| {
+            (
+                tx + p.x * th.cos() - p.y * th.sin(),
+                ty + p.x * th.sin() + p.y * th.cos(),
+            )
+        })
+        .collect();
+    let green = cands
+        .lines
+        .iter()
+        .find(|l| l.color.as_ref().unwrap().g > 0.5)
+        .expect("a candidate holds the true pose");
+    for p in &green.points {
+        let d = placed
+            .iter()
+            .map(|(x, y)| (x - p.x).hypot(y - p.y))
+            .fold(f64::INFINITY, f64::min);
+        assert!(d < 1e-4, "candidate vertex {p:?} is off the part by {d}");
+    }
+
+    // The picture: the run's whole scene, and a crop without the noisy pair's entities.
+    let svg = dir.join("cones.svg");
+    let out = tabletop(&[
+        "render",
+        log.to_str().unwrap(),
+        "--out",
+        svg.to_str().unwrap(),
+    ]);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let all = std::fs::read_to_string(&svg).unwrap();
+    assert!(all.starts_with("<svg") && all.trim_end().ends_with("</svg>"));
+    assert!(all.contains("cam_east") && all.contains("bottom"));
+    let out = tabletop(&[
+        "render",
+        log.to_str().unwrap(),
+        "--hide",
+        "cones/cam_east+cam_noisy",
+        "--focus",
+        "0,0,150,150",
+        "--out",
+        svg.to_str().unwrap(),
+    ]);
+    assert_eq!(out.status.code(), Some(0));
+    let some = std::fs::read_to_string(&svg).unwrap();
+    let polylines = |s: &str| s.matches("<polyline").count();
+    assert!(polylines(&some) < polylines(&all));
+    // Bad flags and a file that is not a log exit 2 with the flag or file named.
+    let bad = tabletop(&["render", log.to_str().unwrap(), "--focus", "1,2,3"]);
+    assert_eq!(bad.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("--focus"));
+    let fake = dir.join("fake.mcap");
+    std::fs::write(&fake, b"not a log").unwrap();
+    let bad = tabletop(&["render", fake.to_str().unwrap()]);
+    assert_eq!(bad.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("fake.mcap"));
+}
