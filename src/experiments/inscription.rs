@@ -31,6 +31,11 @@ pub fn experiments() -> Vec<ExperimentSpec> {
             run: many_cones,
         },
         ExperimentSpec {
+            name: "inscription-shape",
+            about: "Jia & Erdmann 1994, Tables 1-2 by polygon elongation (diameter / width): three half-planes and two cones",
+            run: shape,
+        },
+        ExperimentSpec {
             name: "inscription-noise",
             about: "Jia & Erdmann 1994, §4: two noisy cones (Gaussian ray noise), pose errors and tolerance coverage",
             run: noise,
@@ -203,6 +208,81 @@ fn many_cones(p: &ExperimentParams) -> Result<ExperimentResult, ExperimentError>
          with sites between the bounding square and one 5 (10) times larger."
             .into(),
     );
+    Ok(res)
+}
+
+/// Elongation of a convex polygon: its diameter over its minimum width (1 for nothing, about 1.1
+/// for a regular hexagon, large for a sliver).
+fn elongation(part: &ConvexPolygon) -> f64 {
+    let v = part.vertices();
+    let mut diameter: f64 = 0.0;
+    for (i, a) in v.iter().enumerate() {
+        for b in &v[i + 1..] {
+            diameter = diameter.max((a - b).norm());
+        }
+    }
+    diameter / part.min_width().0
+}
+
+/// Tables 1 and 2 split by elongation, for the sources the paper defines loosely (circular
+/// march) and precisely (10 sq.): per elongation bin, the share of polygons, Table 1's pose mean
+/// (three half-planes) and Table 2's two-pose rate (two cones, site ratio 2), each instance
+/// drawn as in those tables. This is how the tables depend on the shape distribution, which is
+/// what a different reading of "circular march" changes.
+fn shape(p: &ExperimentParams) -> Result<ExperimentResult, ExperimentError> {
+    const BINS: [(f64, f64); 5] = [
+        (1.0, 1.25),
+        (1.25, 1.5),
+        (1.5, 2.0),
+        (2.0, 3.0),
+        (3.0, f64::INFINITY),
+    ];
+    let ratio = p.site_ratio.unwrap_or(2.0);
+    let mut res = ExperimentResult::default();
+    for (row_id, src) in [DataSource::CircularMarch, DataSource::Square10]
+        .into_iter()
+        .enumerate()
+    {
+        let mut rng = rng_for(p, 400 + row_id as u64);
+        let tests = p.trials.unwrap_or(10_000);
+        // Per bin: polygons, Table 1 poses, Table 2 two-pose cases.
+        let mut acc = [(0usize, 0usize, 0usize); BINS.len()];
+        for _ in 0..tests {
+            let part = src.polygon(&mut rng);
+            let prepared = PreparedPart::new(&part);
+            let e = elongation(&part);
+            let b = BINS
+                .iter()
+                .position(|(lo, hi)| e >= *lo && e < *hi)
+                .unwrap_or(BINS.len() - 1);
+            let h = supporting_half_planes(&mut rng, &part);
+            let t1 = embed_prepared(&prepared, &h).map_err(internal)?.len();
+            let t2 = cone_trial(&mut rng, src, &part, &prepared, 2, ratio)?;
+            acc[b].0 += 1;
+            acc[b].1 += t1;
+            acc[b].2 += usize::from(t2 > 1);
+        }
+        for ((lo, hi), (n, t1, t2)) in BINS.iter().zip(acc) {
+            let per = |x: usize| {
+                if n == 0 {
+                    f64::NAN
+                } else {
+                    x as f64 / n as f64
+                }
+            };
+            res.rows.push(json!({
+                "data source": src.label(),
+                "elongation": if hi.is_finite() { format!("{lo}-{hi}") } else { format!("≥ {lo}") },
+                "share of polygons": n as f64 / tests as f64,
+                "Table 1 pose mean": per(t1),
+                "Table 2 two-pose rate": per(t2),
+            }));
+        }
+    }
+    res.notes.push(format!(
+        "Elongation = diameter / minimum width. Each polygon gets three random supporting lines \
+         (Table 1) and two cones with sites at ratio {ratio} (Table 2)."
+    ));
     Ok(res)
 }
 
