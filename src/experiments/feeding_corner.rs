@@ -6,7 +6,7 @@ use super::{ExperimentError, ExperimentParams, ExperimentResult, ExperimentSpec}
 use crate::feeding::{corner_stable_poses, match_pose};
 use crate::geometry::{Pose, Vector};
 use crate::scenario::{load_world, World};
-use crate::sim::SimWorld;
+use crate::sim::{SimWorld, Vibration};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde_json::json;
@@ -21,6 +21,9 @@ pub fn experiments() -> Vec<ExperimentSpec> {
     }]
 }
 
+/// How long the tray vibrates before it holds still (s).
+pub const VIBRATE_S: f64 = 10.0;
+
 /// One drop's outcome.
 #[derive(Clone, Debug)]
 pub struct Drop {
@@ -33,8 +36,12 @@ pub struct Drop {
 }
 
 /// Drops part `name` of `world` (a corner world) once from a random pose and lets it settle.
-/// The push is `accel` toward the corner (β = 45°); tolerances as the issue states them:
-/// 1e-3 rad and 1e-3 of the part's size.
+///
+/// The tray is tilted toward the corner (β = 45°, push `accel`) and vibrated for
+/// [`VIBRATE_S`] seconds ([`Vibration`] with its defaults, which says why), then the plain tilt
+/// holds the part until it settles, and the tray is levelled (push off) for one second so that
+/// the contacts relax out of the walls. A drop matches an analytic pose within the tolerances
+/// the feeding issue states: 1e-3 rad and 1e-3 of the part's size.
 pub fn drop_once(
     world: &World,
     name: &str,
@@ -60,7 +67,13 @@ pub fn drop_once(
             break;
         }
     }
-    sim.set_push(0, Some(Vector::new(-1.0, -1.0).normalize() * accel));
+    let down = Vector::new(-1.0, -1.0).normalize();
+    let shake = Vibration::new(down * accel, (VIBRATE_S * 240.0) as usize);
+    for k in 0..shake.steps {
+        sim.set_push(0, Some(shake.push(k, rng)));
+        sim.step().map_err(|e| e.to_string())?;
+    }
+    sim.set_push(0, Some(down * accel));
     let (mut slow, mut settled) = (0, false);
     for _ in 0..(240 * 20) {
         sim.step().map_err(|e| e.to_string())?;
@@ -74,6 +87,10 @@ pub fn drop_once(
             settled = true;
             break;
         }
+    }
+    sim.set_push(0, None);
+    for _ in 0..240 {
+        sim.step().map_err(|e| e.to_string())?;
     }
     let pose = sim.part_pose(0);
     Ok(Drop {
@@ -94,11 +111,7 @@ fn run_experiment(p: &ExperimentParams) -> Result<ExperimentResult, ExperimentEr
             .map_err(|e| ExperimentError::Internal(e.to_string()))?;
         let mut hits = vec![0usize; cp.poses.len()];
         let (mut other, mut unsettled) = (0, 0);
-        let accel = if def.polygon.is_convex() {
-            4000.0
-        } else {
-            8000.0
-        };
+        let accel = 4000.0;
         for _ in 0..trials {
             let d =
                 drop_once(&world, &def.name, accel, &mut rng).map_err(ExperimentError::Internal)?;
@@ -121,8 +134,47 @@ fn run_experiment(p: &ExperimentParams) -> Result<ExperimentResult, ExperimentEr
     Ok(ExperimentResult {
         rows,
         notes: vec![
-            "frictionless fences (combine min), table μ = 0.3, push 4000 mm/s² (convex) or 8000 mm/s² (non-convex), dt = 1/240 s".into(),
+            "frictionless fences (combine min), table μ = 0.3, tilt push 4000 mm/s², dt = 1/240 s".into(),
+            "each drop: 10 s of fading vibration (push ×(1+2f) plus a random shake of 5×push×f, f = (1 − t/10 s)²), then the plain push until settled, then 1 s with the tray level".into(),
             "a drop matches when it rests within 1e-3 rad and 1e-3 of the part size of an analytic pose".into(),
         ],
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The Rapier drop test: every shipped part, dropped at random orientations into the
+    /// frictionless corner of a vibrated tray, comes to rest within 1e-3 rad and 1e-3 of its size
+    /// of one of the analytic stable poses (computed independently, from U(θ) alone).
+    #[test]
+    fn every_drop_rests_in_an_analytic_pose() {
+        let world = load_world(&Path::new(env!("CARGO_MANIFEST_DIR")).join("worlds/corner.toml"))
+            .expect("the corner world loads");
+        assert!(world.parts.len() >= 8);
+        let mut rng = ChaCha8Rng::seed_from_u64(7);
+        let mut reached = 0;
+        for def in &world.parts {
+            let n = corner_stable_poses(&def.polygon, std::f64::consts::FRAC_PI_4)
+                .unwrap()
+                .poses
+                .len();
+            let mut hit = vec![false; n];
+            for trial in 0..10 {
+                let d = drop_once(&world, &def.name, 4000.0, &mut rng).unwrap();
+                assert!(d.settled, "{} drop {trial} did not settle", def.name);
+                let k = d.matched.unwrap_or_else(|| {
+                    panic!(
+                        "{} drop {trial} rests at {}: no analytic pose",
+                        def.name, d.pose
+                    )
+                });
+                hit[k] = true;
+            }
+            reached += hit.iter().filter(|&&h| h).count();
+        }
+        // The drops are not all funnelled into one pose per part.
+        assert!(reached > world.parts.len() * 2, "{reached}");
+    }
 }

@@ -330,6 +330,13 @@ impl Runner<'_> {
                     &format!("push `{part}` at ({:.3}, {:.3}) units/s²", accel.x, accel.y),
                 )?;
             }
+            Action::Vibrate {
+                part,
+                tilt,
+                shake,
+                boost,
+                duration,
+            } => self.vibrate(part, *tilt, *shake, *boost, *duration)?,
             Action::Release { part } => {
                 let i = self.index(part);
                 self.sim.set_push(i, None);

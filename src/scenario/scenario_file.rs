@@ -78,6 +78,8 @@ struct StepFile {
     gap_ratio: Option<Num>,
     tolerance: Option<Num>,
     gust: Option<Num>,
+    shake: Option<Num>,
+    boost: Option<Num>,
 }
 
 impl StepFile {
@@ -105,7 +107,9 @@ impl StepFile {
             g_max,
             gap_ratio,
             tolerance,
-            gust
+            gust,
+            shake,
+            boost
         );
         v
     }
@@ -151,6 +155,11 @@ impl ExpectFile {
 /// The keys each action takes: (required, optional).
 const STEP_KEYS: &[(&str, &[&str], &[&str])] = &[
     ("push", &["part", "direction", "acceleration"], &[]),
+    (
+        "vibrate",
+        &["part", "direction", "acceleration", "duration"],
+        &["shake", "boost"],
+    ),
     ("release", &["part"], &[]),
     ("move", &["body", "velocity", "duration"], &["angular"]),
     ("wait", &["duration"], &[]),
@@ -296,6 +305,22 @@ pub enum Action {
         part: String,
         /// Acceleration vector.
         accel: Vector,
+    },
+    /// Vibrate a tilted tray: for `duration` the push is the tilt × (1 + boost·f) plus a shake
+    /// of shake × |tilt| × f in a fresh random direction every step (seeded), with
+    /// f = (1 − t/duration)² fading to 0; then the plain tilt stays on, as after `push`
+    /// (see [`crate::sim::Vibration`] for why a corner needs it).
+    Vibrate {
+        /// Instance name.
+        part: String,
+        /// The steady tilt push (an acceleration).
+        tilt: Vector,
+        /// Shake amplitude at the start (× |tilt|).
+        shake: f64,
+        /// Extra tilt at the start (× tilt).
+        boost: f64,
+        /// How long (s).
+        duration: f64,
     },
     /// Stop a part's push. Takes no time.
     Release {
@@ -689,6 +714,28 @@ pub fn scenario_from_source(src: &Source) -> Result<Scenario, FileError> {
                 Action::Push {
                     part,
                     accel: Vector::new(dir.cos(), dir.sin()) * a,
+                }
+            }
+            "vibrate" => {
+                let part = instance(st.part.as_ref().unwrap(), &k("part"))?;
+                let dir = angle(st.direction.as_ref().unwrap(), &k("direction"), false)?;
+                let a = positive(src, st.acceleration.as_ref().unwrap(), &k("acceleration"))?;
+                Action::Vibrate {
+                    part,
+                    tilt: Vector::new(dir.cos(), dir.sin()) * a,
+                    shake: opt_nonneg(
+                        src,
+                        &st.shake,
+                        &k("shake"),
+                        crate::sim::Vibration::DEFAULT_SHAKE,
+                    )?,
+                    boost: opt_nonneg(
+                        src,
+                        &st.boost,
+                        &k("boost"),
+                        crate::sim::Vibration::DEFAULT_BOOST,
+                    )?,
+                    duration: positive(src, st.duration.as_ref().unwrap(), &k("duration"))?,
                 }
             }
             "release" => Action::Release {

@@ -5,6 +5,7 @@
 mod cage_controller;
 mod convert;
 mod support_friction;
+mod vibration;
 mod world;
 
 pub use cage_controller::{
@@ -12,4 +13,5 @@ pub use cage_controller::{
     TransportError,
 };
 pub use support_friction::SupportFriction;
+pub use vibration::Vibration;
 pub use world::{SimError, SimFault, SimPart, SimWorld};

@@ -138,6 +138,9 @@ fn rule(c: Combine) -> rp::CoefficientCombineRule {
     }
 }
 
+/// Rapier substeps per step (its `num_solver_iterations`).
+const SUBSTEPS: usize = 8;
+
 impl SimWorld {
     /// Builds the static part of a world (table, fences, pushers, conveyors) with timestep `dt`.
     /// Parts are added with [`SimWorld::add_part`].
@@ -170,7 +173,12 @@ impl SimWorld {
         phys.integration_parameters
             .static_contact_softness
             .natural_frequency = 120.0;
-        phys.integration_parameters.num_solver_iterations = 8;
+        phys.integration_parameters.num_solver_iterations = SUBSTEPS;
+        // Rapier recycles a contact pair's points while the pair moves less than 5% of the
+        // length unit. A part pivoting slowly about the corner vertex then keeps a stale contact
+        // and stops about 1e-3 rad short of the breakpoint where its edge lies flush; full
+        // contact determination every step costs time but ends on the analytic pose.
+        phys.integration_parameters.contact_recycling = false;
         let mut fences = Vec::new();
         for f in &world.fences {
             // The wall behind the working face is a trapezoid that widens by `thickness` past
@@ -588,8 +596,21 @@ impl SimWorld {
             let (v2, w2) = p
                 .friction
                 .apply(mu, g, p.mass, p.inertia, dt, &com, raw, &v, omega, &belt);
+            // Rapier has already integrated the pose with the velocity before friction acted;
+            // undo that part of the motion, so that the friction impulse acts before the position
+            // update (semi-implicit Euler, as if friction were inside the solver). Without this a
+            // part held by static friction creeps by a·dt² every step.
+            // Rapier advanced the pose over `n` substeps whose velocity ramped from the
+            // previous step's to `v`: the share of the final velocity in that motion is
+            // (n + 1) / 2n for a steady push.
+            let share = (SUBSTEPS + 1) as f64 / (2 * SUBSTEPS) as f64;
+            let (dv, dw) = ((v2 - v) * share, (w2 - omega) * share);
+            let theta = raw + dw * dt;
+            let com2 = com + dv * dt;
+            let origin = com2 - Pose::new(0.0, 0.0, theta).rotate(&p.com_local.coords);
             let h = p.handle;
             let b = &mut self.phys.bodies[h];
+            b.set_position(pose_to_rapier(&Pose::new(origin.x, origin.y, theta)), true);
             b.set_linvel(vec_to_rapier(&v2), true);
             b.set_angvel(w2, true);
         }

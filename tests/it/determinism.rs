@@ -25,7 +25,7 @@ fn transforms_hash(poses: &[(String, tabletop::geometry::Pose)]) -> u64 {
 }
 
 const SCENARIO: &str = "scenarios/corner_drop.toml";
-const GOLDEN: u64 = 0x7852_5a00_8cd6_6085;
+const GOLDEN: u64 = 0x9d1d_97fd_d111_b5ed;
 
 fn run_once(tag: &str) -> (Vec<tabletop::log::DecodedMessage>, u64) {
     run_file(SCENARIO, tag)

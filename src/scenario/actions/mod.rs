@@ -3,6 +3,7 @@
 mod cage;
 mod cones;
 mod points;
+mod vibrate;
 
 pub use cage::{
     cage_schema, disturbance_schema, CageFrame, CageTrace, CAGE_TOPIC, DISTURBANCE_TOPIC,
