@@ -171,7 +171,57 @@ fn number(mean: f64, trials: usize) -> Value {
     }
 }
 
-fn run_groups(p: &ExperimentParams, groups: &[Group]) -> Result<ExperimentResult, ExperimentError> {
+/// One row's measurements over its scenes.
+#[derive(Default)]
+struct RowStats {
+    regions: f64,
+    points: f64,
+    /// Scenes where the exact minimum was computed, with greedy and exact sizes.
+    exact: Vec<(usize, usize)>,
+}
+
+fn measure_row(
+    rng: &mut ChaCha8Rng,
+    lines: &LineArrangement,
+    g: &Group,
+    single: &Polygon,
+    n: usize,
+    trials: usize,
+    budget: u64,
+) -> Result<RowStats, ExperimentError> {
+    let mut st = RowStats::default();
+    for _ in 0..trials {
+        let polys = scene(rng, lines, g, single, n);
+        let opts = SamplingOptions {
+            clearance: CLEARANCE,
+            exact_budget: Some(budget),
+            ..Default::default()
+        };
+        let r = plan_sampling(&polys, &opts)
+            .map_err(|e| ExperimentError::Internal(format!("group {} n = {n}: {e}", g.label)))?;
+        st.regions += r.regions as f64;
+        let greedy = r.plan.points.len();
+        st.points += greedy as f64;
+        if let Some(m) = r.exact_minimum {
+            // §3.4: the greedy is within ln⌊n²/4⌋ + 1 < 2 ln n of the minimum.
+            let bound = ((n * n / 4) as f64).ln() + 1.0;
+            if greedy < m || greedy as f64 > bound * m as f64 {
+                return Err(ExperimentError::Internal(format!(
+                    "group {} n = {n}: greedy {greedy} against exact minimum {m} breaks the                      ratio bound {bound:.3}",
+                    g.label
+                )));
+            }
+            st.exact.push((greedy, m));
+        }
+    }
+    Ok(st)
+}
+
+fn run_groups(
+    p: &ExperimentParams,
+    groups: &[Group],
+    budget: u64,
+) -> Result<ExperimentResult, ExperimentError> {
     let trials = p.trials.unwrap_or(1).max(1);
     let mut rng = ChaCha8Rng::seed_from_u64(p.seed);
     let lines = LineArrangement::random(&mut rng, 100);
@@ -179,57 +229,62 @@ fn run_groups(p: &ExperimentParams, groups: &[Group]) -> Result<ExperimentResult
     let mut rows = Vec::new();
     let mut notes = vec![format!(
         "means over {trials} scene(s) a row; clearance {CLEARANCE} units; exact minimum by branch \
-         and bound ({EXACT_BUDGET} nodes), null where it did not finish; paper columns from the paper's table"
+         and bound (cap {budget} nodes a scene): `exact computed` counts the scenes where it \
+         finished, `exact minimum` is its mean over those scenes (null if none) and \
+         `greedy/exact` the largest ratio among them; paper columns from the paper's table"
     )];
-    let mut worst_ratio: f64 = 0.0;
+    let mut worst: Option<(f64, &str, usize)> = None;
+    let (mut computed, mut total) = (0, 0);
     for g in groups {
         for &(n, paper_regions, paper_points) in g.paper {
-            let (mut regions, mut points, mut exact_sum, mut exact_n) = (0.0, 0.0, 0.0, 0usize);
-            for _ in 0..trials {
-                let polys = scene(&mut rng, &lines, g, &single, n);
-                let opts = SamplingOptions {
-                    clearance: CLEARANCE,
-                    exact_budget: Some(EXACT_BUDGET),
-                    ..Default::default()
-                };
-                let r = plan_sampling(&polys, &opts).map_err(|e| {
-                    ExperimentError::Internal(format!("group {} n = {n}: {e}", g.label))
-                })?;
-                regions += r.regions as f64;
-                points += r.plan.points.len() as f64;
-                if let Some(m) = r.exact_minimum {
-                    exact_sum += m as f64;
-                    exact_n += 1;
-                    worst_ratio = worst_ratio.max(r.plan.points.len() as f64 / m as f64);
+            let st = measure_row(&mut rng, &lines, g, &single, n, trials, budget)?;
+            let t = trials as f64;
+            let k = st.exact.len();
+            computed += k;
+            total += trials;
+            let ratio = st
+                .exact
+                .iter()
+                .map(|&(gr, m)| gr as f64 / m as f64)
+                .fold(None, |a: Option<f64>, r| Some(a.map_or(r, |a| a.max(r))));
+            if let Some(r) = ratio {
+                if worst.is_none_or(|w| r > w.0) {
+                    worst = Some((r, g.label, n));
                 }
             }
-            let t = trials as f64;
+            let exact_mean =
+                (k > 0).then(|| st.exact.iter().map(|e| e.1 as f64).sum::<f64>() / k as f64);
             rows.push(json!({
                 "group": g.label,
                 "polys": n,
-                "regions": number(regions / t, trials),
-                "sampling points": number(points / t, trials),
+                "regions": number(st.regions / t, trials),
+                "sampling points": number(st.points / t, trials),
                 "lower bound": ceil_log2(n),
-                "exact minimum": if exact_n == trials { number(exact_sum / t, trials) } else { Value::Null },
+                "exact minimum": exact_mean.map(|m| number(m, k)),
+                "exact computed": format!("{k}/{trials}"),
+                "greedy/exact": ratio.map(|r| (r * 1000.0).round() / 1000.0),
                 "paper regions": paper_regions,
                 "paper sampling points": paper_points,
             }));
         }
     }
-    if worst_ratio > 0.0 {
+    notes.push(format!(
+        "exact minimum computed in {computed} of {total} scenes"
+    ));
+    if let Some((r, label, n)) = worst {
         notes.push(format!(
-            "largest greedy / exact ratio where computed: {worst_ratio:.3}"
+            "largest greedy / exact ratio where computed: {r:.3} (group {label}, {n} polys)"
         ));
     }
     Ok(ExperimentResult { rows, notes })
 }
 
 fn sparse(p: &ExperimentParams) -> Result<ExperimentResult, ExperimentError> {
-    run_groups(p, &TABLE4)
+    run_groups(p, &TABLE4, EXACT_BUDGET)
 }
 
 fn dense(p: &ExperimentParams) -> Result<ExperimentResult, ExperimentError> {
-    run_groups(p, &TABLE5)
+    run_groups(p, &TABLE5, EXACT_BUDGET)
 }
 
 fn fig8(_p: &ExperimentParams) -> Result<ExperimentResult, ExperimentError> {
@@ -261,4 +316,32 @@ fn fig8(_p: &ExperimentParams) -> Result<ExperimentResult, ExperimentError> {
         rows,
         notes: vec!["(a) should reach ⌈log₂ n⌉ and (b) n − 1 exactly (Lemma 1 is tight)".into()],
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Table 5(d) scenes (20 and 25 poses of one polygon in the dense square): the exact minimum
+    /// finishes within the experiments' cap on every scene, and the greedy stays within §3.4's
+    /// `2 ln n` of it and Lemma 1's bounds hold.
+    #[test]
+    fn dense_poses_have_an_exact_minimum_within_the_greedy_ratio() {
+        let mut rng = ChaCha8Rng::seed_from_u64(11);
+        let lines = LineArrangement::random(&mut rng, 100);
+        let single = single_polygon(&mut rng, &lines, 5.0 * SIDE / 8.0);
+        let g = &TABLE5[1];
+        for n in [20, 25] {
+            let st = measure_row(&mut rng, &lines, g, &single, n, 3, EXACT_BUDGET).unwrap();
+            assert_eq!(st.exact.len(), 3, "n = {n}: exact minimum not computed");
+            for &(greedy, exact) in &st.exact {
+                assert!(exact >= ceil_log2(n) && exact < n, "n = {n}: {exact}");
+                assert!(greedy >= exact, "n = {n}: greedy {greedy} < exact {exact}");
+                assert!(
+                    greedy as f64 <= 2.0 * (n as f64).ln() * exact as f64,
+                    "n = {n}: greedy {greedy}, exact {exact}"
+                );
+            }
+        }
+    }
 }

@@ -256,6 +256,11 @@ pub fn plan_sampling(
             match exact_minimum(&inst, |e| usable[e], Some(&chosen), budget) {
                 ExactResult::Optimal(s) => {
                     check_lemma1(n, s.len()).map_err(SamplingError::Internal)?;
+                    if !inst.discriminates(&s) {
+                        return Err(SamplingError::Internal(
+                            "the exact basis does not discriminate".into(),
+                        ));
+                    }
                     Some(s.len())
                 }
                 _ => None,

@@ -83,6 +83,87 @@ fn exact_matches_brute_force_and_greedy_meets_its_ratio() {
     assert!(solved > 150);
 }
 
+/// Smallest discriminating set by enumerating `k`-subsets of distinct columns for `k = 0, 1, …`
+/// (an independent second method for instances too large for subset-of-all enumeration).
+fn combinations_minimum(inst: &DiscriminatingSet, usable: impl Fn(usize) -> bool) -> Option<usize> {
+    let mut cols: Vec<usize> = Vec::new();
+    let mut seen = std::collections::BTreeSet::new();
+    for e in 0..inst.elements() {
+        if usable(e) && seen.insert(inst.col(e).to_vec()) {
+            cols.push(e);
+        }
+    }
+    if !inst.discriminates(&cols) {
+        return None;
+    }
+    fn search(
+        cols: &[usize],
+        k: usize,
+        start: usize,
+        pick: &mut Vec<usize>,
+        inst: &DiscriminatingSet,
+    ) -> bool {
+        if pick.len() == k {
+            return inst.discriminates(pick);
+        }
+        for i in start..cols.len() {
+            pick.push(cols[i]);
+            if search(cols, k, i + 1, pick, inst) {
+                return true;
+            }
+            pick.pop();
+        }
+        false
+    }
+    (0..=cols.len()).find(|&k| search(&cols, k, 0, &mut Vec::new(), inst))
+}
+
+#[test]
+fn exact_matches_a_combinations_search_on_medium_instances() {
+    // Instances with 8–14 subsets and up to 30 elements: too many elements for subsets-of-all,
+    // and with minima near ⌈log₂ n⌉, where the balance filter and pair packing do the work.
+    let mut rng = ChaCha8Rng::seed_from_u64(57);
+    let mut optimal = 0;
+    for round in 0..60 {
+        let n = rng.random_range(8..15);
+        let m = rng.random_range(10..31);
+        let inst = random_instance(&mut rng, n, m);
+        let usable = |e: usize| round % 3 != 0 || e % 4 != 1;
+        let want = combinations_minimum(&inst, usable);
+        match exact_minimum(&inst, usable, None, 1 << 22) {
+            ExactResult::Optimal(s) => {
+                optimal += 1;
+                assert!(s.iter().all(|&e| usable(e)) && inst.discriminates(&s));
+                assert_eq!(Some(s.len()), want, "round {round}");
+            }
+            ExactResult::Infeasible => assert_eq!(want, None, "round {round}"),
+            other => panic!("round {round}: {other:?}"),
+        }
+    }
+    assert!(optimal > 40);
+}
+
+#[test]
+fn exhausted_budget_reports_unknown_with_a_valid_lower_bound() {
+    // A dense random instance: a budget of a few nodes cannot finish it.
+    let mut rng = ChaCha8Rng::seed_from_u64(4);
+    let inst = random_instance(&mut rng, 40, 400);
+    let g = greedy_partition(&inst, |_| true);
+    match exact_minimum(&inst, |_| true, Some(&g.chosen), 5) {
+        ExactResult::Unknown { best, lower_bound } => {
+            assert_eq!(best.as_deref(), Some(&g.chosen[..]));
+            assert!(lower_bound >= ceil_log2(40) && lower_bound <= g.chosen.len());
+        }
+        other => panic!("{other:?}"),
+    }
+    // More than 64 subsets: not searched.
+    let big = random_instance(&mut rng, 65, 30);
+    assert!(matches!(
+        exact_minimum(&big, |_| true, None, 1 << 20),
+        ExactResult::Unknown { .. }
+    ));
+}
+
 #[test]
 fn usable_filter_is_respected_by_both_greedies_and_exact() {
     let mut rng = ChaCha8Rng::seed_from_u64(8);
