@@ -2,8 +2,36 @@
 //! resting pose (Jia–Erdmann §3).
 
 use super::super::run::{Runner, Stop};
-use crate::log::{self, Level};
-use serde_json::json;
+use crate::geometry::Point;
+use crate::log::{self, Disc, Label, Level, LogError, Rgba, SceneEntity};
+use serde_json::{json, Value};
+
+/// The topic of point-detector readings: one message per detector each time it is read.
+pub const DETECTORS_TOPIC: &str = "/detectors";
+/// The schema name of a reading on [`DETECTORS_TOPIC`].
+pub const DETECTOR_SCHEMA: &str = "tabletop.DetectorReading";
+
+/// The JSON schema of a point-detector reading.
+fn detector_schema() -> Value {
+    json!({
+        "$schema": "https://json-schema.org/draft/2020-12/schema",
+        "title": DETECTOR_SCHEMA,
+        "description": "One point detector read on the live part: whether the part covers its point.",
+        "type": "object",
+        "properties": {
+            "detector": {"type": "string", "description": "The detector's name (`<part>/p<k>` for the k-th sample point)."},
+            "part": {"type": "string", "description": "The part whose poses the detector tells apart."},
+            "point": {"type": "array", "items": {"type": "number"}, "minItems": 2, "maxItems": 2, "description": "Where the detector is, world frame."},
+            "covered": {"type": "boolean", "description": "Whether the part covers the point (its exact polygon; the boundary counts)."}
+        },
+        "required": ["detector", "part", "point", "covered"],
+        "additionalProperties": false
+    })
+}
+
+/// Covered detectors are drawn filled in this colour, uncovered ones as grey outlines.
+const COVERED: Rgba = Rgba::rgb(0.90, 0.10, 0.10);
+const UNCOVERED: Rgba = Rgba::rgb(0.65, 0.65, 0.65);
 
 impl Runner<'_> {
     pub(in crate::scenario) fn identify_points(
@@ -57,6 +85,7 @@ impl Runner<'_> {
             t,
             &json!({"part": part, "points": plan.points.iter().map(|p| [p.x, p.y]).collect::<Vec<_>>(), "covered": readings}),
         )?;
+        self.log_detectors(part, &plan.points, &readings, poly.radius_about_centroid())?;
         let got = identify(&plan, &readings);
         // The pose it actually rests in, if any: support friction can hold a part off every
         // analytic pose (near a potential maximum, where the push's torque is small); then there
@@ -94,5 +123,43 @@ impl Runner<'_> {
             },
         });
         Ok(())
+    }
+
+    /// Logs each detector's reading on [`DETECTORS_TOPIC`] and draws the detectors on `/scene`
+    /// (`detector/<part>/p<k>`, world frame): filled red when covered, a grey outline when not.
+    fn log_detectors(
+        &mut self,
+        part: &str,
+        points: &[Point],
+        covered: &[bool],
+        size: f64,
+    ) -> Result<(), LogError> {
+        let t = self.sim.time();
+        self.log
+            .register_json(DETECTORS_TOPIC, DETECTOR_SCHEMA, &detector_schema())?;
+        let mut entities = Vec::with_capacity(points.len());
+        for (k, (q, &c)) in points.iter().zip(covered).enumerate() {
+            let name = format!("{part}/p{k}");
+            self.log.json(
+                DETECTORS_TOPIC,
+                t,
+                &json!({"detector": name, "part": part, "point": [q.x, q.y], "covered": c}),
+            )?;
+            entities.push(
+                SceneEntity::new(format!("detector/{name}"), "world")
+                    .disc(Disc {
+                        centre: *q,
+                        radius: 0.04 * size,
+                        colour: if c { COVERED } else { UNCOVERED },
+                        filled: c,
+                    })
+                    .label(Label {
+                        at: *q + crate::geometry::Vector::new(0.0, 0.09 * size),
+                        text: format!("p{k} {}", if c { "covered" } else { "clear" }),
+                        size: 0.06 * size,
+                    }),
+            );
+        }
+        self.log.scene(t, &entities)
     }
 }
