@@ -38,6 +38,10 @@ pub struct SensePointsArgs {
     /// Write a figure (the poses and points, and the subdivision) to this SVG file.
     #[arg(long, value_name = "FILE")]
     svg: Option<std::path::PathBuf>,
+    /// The part where it actually rests, X,Y,THETA (e.g. a run's final pose): read a detector at
+    /// each sample point on it, identify the pose, and draw it in the figure.
+    #[arg(long, value_name = "X,Y,THETA", allow_hyphen_values = true)]
+    live_pose: Option<PoseArg>,
 }
 
 fn pose_json(p: &Pose) -> Value {
@@ -122,11 +126,34 @@ pub fn run(a: &SensePointsArgs, _g: &Globals) -> Result<Outcome, CliError> {
         Err(e @ SamplingError::NoPoses) => return Err(CliError::Input(e.to_string())),
     };
     let plan = &report.plan;
+    let live = match &a.live_pose {
+        Some(p) => {
+            let at_rest = part.transformed(&p.0);
+            let scene = crate::sensing::scene::StaticScene {
+                parts: vec![at_rest.clone()],
+            };
+            let covered: Vec<bool> = plan
+                .points
+                .iter()
+                .map(|q| crate::sensing::scene::read_detector(&scene, q))
+                .collect();
+            let identified = crate::sensing::sampling::identify(plan, &covered);
+            Some((p.0, at_rest, covered, identified))
+        }
+        None => None,
+    };
     if let Some(path) = &a.svg {
-        let svg = crate::render::sampling::sampling_figure(
+        let svg = crate::render::sampling::sampling_figure_live(
             &placed,
             &report,
             a.poses_from == Some(PosesFrom::Corner),
+            live.as_ref().map(|(_, part, covered, identified)| {
+                crate::render::sampling::LiveReading {
+                    part,
+                    covered,
+                    identified: *identified,
+                }
+            }),
         );
         std::fs::write(path, svg)
             .map_err(|e| CliError::Input(format!("--svg {}: {e}", path.display())))?;
@@ -146,6 +173,11 @@ pub fn run(a: &SensePointsArgs, _g: &Globals) -> Result<Outcome, CliError> {
         "method": format!("{:?}", report.method).to_lowercase(),
         "notes": notes,
     });
+    let mut json = json;
+    if let Some((pose, _, covered, identified)) = &live {
+        json["live"] =
+            json!({"pose": pose_json(pose), "covered": covered, "identified": identified});
+    }
     let mut text = String::new();
     let _ = writeln!(
         text,
@@ -173,6 +205,17 @@ pub fn run(a: &SensePointsArgs, _g: &Globals) -> Result<Outcome, CliError> {
             text,
             "  pose {k} ({:.4}, {:.4}, {:.4}): {bits}",
             p.x, p.y, p.theta
+        );
+    }
+    if let Some((pose, _, covered, identified)) = &live {
+        let bits: String = covered.iter().map(|&b| if b { '1' } else { '0' }).collect();
+        let _ = writeln!(
+            text,
+            "live pose ({:.4}, {:.4}, {:.4}): detectors read {bits}, identified pose {}",
+            pose.x,
+            pose.y,
+            pose.theta,
+            identified.map_or("none".to_string(), |k| k.to_string())
         );
     }
     for n in &notes {
@@ -263,6 +306,44 @@ mod tests {
         assert_eq!(bad.unwrap_err().exit_code(), 2);
         let none = run(&["--polygon", "0,0 1,0 0,1"]);
         assert_eq!(none.unwrap_err().exit_code(), 2);
+    }
+
+    #[test]
+    fn live_pose_reads_detectors_and_identifies_it() {
+        let base = [
+            "--polygon",
+            "0,0 4,0 4,1 0,1",
+            "--pose",
+            "0,0,0",
+            "--pose",
+            "1,0,0",
+            "--pose",
+            "0,0,90deg",
+            "--clearance",
+            "0.05",
+        ];
+        for (k, at) in ["0,0,0", "1,0,0", "0,0,90deg"].iter().enumerate() {
+            let mut args = base.to_vec();
+            args.extend_from_slice(&["--live-pose", at]);
+            let out = run(&args).unwrap();
+            assert_eq!(out.code, 0);
+            // Oracle: the signature the plan lists for pose k.
+            assert_eq!(out.json["live"]["covered"], out.json["signatures"][k]);
+            assert_eq!(out.json["live"]["identified"], k);
+        }
+        let mut args = base.to_vec();
+        args.extend_from_slice(&["--live-pose", "100,100,0"]);
+        // Far from every pose: no detector is covered, which names the pose (if any) that
+        // covers none of the points.
+        let far = run(&args).unwrap();
+        let covered = far.json["live"]["covered"].as_array().unwrap().clone();
+        assert!(covered.iter().all(|c| c == false));
+        let none = far.json["signatures"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .position(|s| s.as_array().unwrap().iter().all(|c| c == false));
+        assert_eq!(far.json["live"]["identified"], serde_json::json!(none));
     }
 
     #[test]

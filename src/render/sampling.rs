@@ -16,10 +16,33 @@ fn colour(words: &[u64]) -> String {
     format!("hsl({}, 65%, {}%)", h % 360, 55 + (h >> 16) % 25)
 }
 
+/// The part as a live run left it, and what the detectors at the sample points read.
+#[derive(Clone, Copy, Debug)]
+pub struct LiveReading<'a> {
+    /// The part's polygon where it rests (world frame).
+    pub part: &'a Polygon,
+    /// `covered[k]`: whether the part covers sample point `k`.
+    pub covered: &'a [bool],
+    /// The pose the readings identify (index into the poses), if any.
+    pub identified: Option<usize>,
+}
+
 /// Two panels side by side: (a) the poses (outlines), the sample points (numbered dots) and, if
 /// `fences` is set, the corner fences on `x = 0` and `y = 0` (dashed); (b) the subdivision, each
 /// region filled with a colour of its containing set, holes white, basis regions outlined.
 pub fn sampling_figure(poses: &[Polygon], report: &SamplingReport, fences: bool) -> String {
+    sampling_figure_live(poses, report, fences, None)
+}
+
+/// [`sampling_figure`] with, in panel (a), the part where a live run left it (filled) and each
+/// detector drawn by its reading: a filled dot when covered, a hollow ring when not; the pose the
+/// readings identify is outlined bold.
+pub fn sampling_figure_live(
+    poses: &[Polygon],
+    report: &SamplingReport,
+    fences: bool,
+    live: Option<LiveReading>,
+) -> String {
     let mut lo = Point::new(f64::INFINITY, f64::INFINITY);
     let mut hi = Point::new(f64::NEG_INFINITY, f64::NEG_INFINITY);
     for p in poses {
@@ -35,8 +58,15 @@ pub fn sampling_figure(poses: &[Polygon], report: &SamplingReport, fences: bool)
     let dx = w + gap;
     let mut svg = Svg::new(lo, Point::new(hi.x + dx, hi.y), 1400.0);
     let plan = &report.plan;
+    let live_note = live.map_or(String::new(), |l| {
+        format!(
+            "; the part at rest covers {} of them: pose {}",
+            l.covered.iter().filter(|&&c| c).count(),
+            l.identified.map_or("none".to_string(), |k| k.to_string())
+        )
+    });
     svg.title(&format!(
-        "(a) {} poses, {} sample points (lower bound {})    (b) {} regions",
+        "(a) {} poses, {} sample points (lower bound {}){live_note}    (b) {} regions",
         poses.len(),
         plan.points.len(),
         report.lower_bound,
@@ -47,15 +77,31 @@ pub fn sampling_figure(poses: &[Polygon], report: &SamplingReport, fences: bool)
         svg.line(&Point::new(0.0, 0.0), &Point::new(hi.x, 0.0), &fence);
         svg.line(&Point::new(0.0, 0.0), &Point::new(0.0, hi.y), &fence);
     }
+    if let Some(l) = live {
+        svg.polygon(l.part, &Style::filled("#3a6fd8", 0.35, "#1d3f8a"));
+    }
     for (k, p) in poses.iter().enumerate() {
         let c = format!("hsl({}, 70%, 38%)", (k * 137) % 360);
         let mut st = Style::filled(&c, 0.06, &c);
-        st.width = 1.5;
+        st.width = if live.is_some_and(|l| l.identified == Some(k)) {
+            3.0
+        } else {
+            1.5
+        };
         svg.polygon(p, &st);
     }
     for (k, q) in plan.points.iter().enumerate() {
         svg.circle(q, plan.point_clearance[k], &Style::stroke("#c00", 0.7));
-        svg.dot(q, 3.5, "#c00");
+        match live.map(|l| l.covered[k]) {
+            Some(false) => {
+                // A ring: uncovered.
+                svg.dot(q, 4.0, "#c00");
+                svg.dot(q, 2.4, "white");
+            }
+            _ => {
+                svg.dot(q, 3.5, "#c00");
+            }
+        }
         svg.text(&Point::new(q.x, q.y), &format!(" {k}"), 11.0, "#900");
     }
     // Panel (b): faces drawn outermost first, so faces inside a hole paint over it.
