@@ -107,7 +107,7 @@ fn growth(c: &mut Criterion) {
     g.finish();
     let mut g = c.benchmark_group("growth_fixed_square");
     g.sample_size(10);
-    for n in [100usize, 200, 400] {
+    for n in [100usize, 200, 400, 700, 1000] {
         // Table 4's square and perimeters with more polygons: density grows with n.
         let scene = distinct(4, n, 1000.0, 250.0, 750.0);
         let r = plan_sampling(&scene, &opts(GreedyMethod::Auto)).unwrap();
