@@ -83,3 +83,30 @@ impl std::str::FromStr for PointArg {
         units::parse_point(s).map(PointArg)
     }
 }
+
+/// `--jobs N`: how many threads run trials or scenarios.
+#[derive(Clone, Copy, Debug, Args)]
+pub struct JobsArgs {
+    /// Threads for trials or scenarios (default: every core; 1 runs them one after another).
+    /// Results and their order do not depend on it.
+    #[arg(long, value_name = "N", value_parser = parse_jobs)]
+    pub jobs: Option<usize>,
+}
+
+fn parse_jobs(s: &str) -> Result<usize, String> {
+    match s.trim().parse::<usize>() {
+        Ok(0) => Err("must be at least 1 (leave it out to use every core)".into()),
+        Ok(n) => Ok(n),
+        Err(_) => Err(format!("`{s}` is not a whole number")),
+    }
+}
+
+impl JobsArgs {
+    /// A thread pool of the requested size.
+    pub fn pool(&self) -> Result<rayon::ThreadPool, CliError> {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(self.jobs.unwrap_or(0))
+            .build()
+            .map_err(|e| CliError::Internal(format!("cannot start {:?} threads: {e}", self.jobs)))
+    }
+}

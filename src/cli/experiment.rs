@@ -1,11 +1,17 @@
 //! `tabletop experiment NAME`.
 
+use super::args::JobsArgs;
 use super::{CliError, Globals, Outcome};
-use crate::experiments::{self, ExperimentError, ExperimentParams};
+use crate::experiments::parallel::{self, Shard};
+use crate::experiments::{self, ExperimentError, ExperimentParams, ExperimentResult};
 use clap::Args;
 use serde_json::{json, Value};
 
 /// Reproduce a paper's table or run a sweep. `tabletop experiment list` names them all.
+///
+/// Sweeps run their trials in parallel (`--jobs`) with the same rows as one thread gives.
+/// `--shard K/N --json` runs every N-th trial from the K-th and records their outcomes;
+/// `tabletop merge` joins the N outputs into the document one whole run prints.
 #[derive(Debug, Args)]
 pub struct ExperimentArgs {
     /// The experiment (`list` to see them all).
@@ -23,10 +29,21 @@ pub struct ExperimentArgs {
     /// World file whose parts the experiment uses (default: worlds/parts.toml).
     #[arg(long, value_name = "FILE")]
     pub parts: Option<std::path::PathBuf>,
+    #[command(flatten)]
+    pub jobs: JobsArgs,
+    /// Run only shard K of N (1-based) of the trials: trials K−1, K−1+N, ... (with `--json`,
+    /// their outcomes, for `tabletop merge`).
+    #[arg(long, value_name = "K/N")]
+    pub shard: Option<Shard>,
 }
 
 pub fn run(a: &ExperimentArgs, _g: &Globals) -> Result<Outcome, CliError> {
     if a.name == "list" {
+        if a.shard.is_some() {
+            return Err(CliError::Input(
+                "--shard: `list` names the experiments; shard one of them".into(),
+            ));
+        }
         let reg = experiments::registry();
         let names: Vec<Value> = reg
             .iter()
@@ -60,23 +77,109 @@ pub fn run(a: &ExperimentArgs, _g: &Globals) -> Result<Outcome, CliError> {
         site_ratio: a.site_ratio,
         parts_file: a.parts.clone(),
     };
-    let res = (spec.run)(&params).map_err(|e| match e {
+    let pool = a.jobs.pool()?;
+    let Some(shard) = a.shard else {
+        let res = pool
+            .install(|| parallel::run_full(&spec, &params))
+            .map_err(cli_error)?;
+        return Ok(outcome(spec.name, &res));
+    };
+    let rec = pool
+        .install(|| parallel::run_shard(&spec, &params, shard))
+        .map_err(cli_error)?;
+    let text = format!(
+        "{} shard {shard}: ran {} of {} trials; `tabletop merge` joins the --json outputs of all {} shards into the table\n",
+        spec.name,
+        rec.records.len(),
+        rec.total,
+        shard.count
+    );
+    let json = json!({
+        "name": spec.name,
+        "rows": [],
+        "notes": [],
+        "shard": {
+            "index": shard.index,
+            "count": shard.count,
+            "version": env!("CARGO_PKG_VERSION"),
+            "params": params_json(&params),
+            "trials": rec.total,
+            "records": rec.records.iter().map(|(i, v)| json!({"trial": i, "outcome": v})).collect::<Vec<_>>(),
+        },
+    });
+    Ok(Outcome::ok(json, text))
+}
+
+/// An experiment's failure at the command line.
+pub fn cli_error(e: ExperimentError) -> CliError {
+    match e {
         ExperimentError::Input(m) => CliError::Input(m),
         ExperimentError::Internal(m) => CliError::Internal(m),
-    })?;
+        ExperimentError::Sharded => CliError::Internal(e.to_string()),
+    }
+}
+
+/// The outcome of a whole experiment (`tabletop merge` builds a joined one with it too).
+pub fn outcome(name: &str, res: &ExperimentResult) -> Outcome {
     let text = format!(
         "{}\n{}{}",
-        spec.name,
+        name,
         table(&res.rows),
         res.notes
             .iter()
             .map(|n| format!("\n{n}"))
             .collect::<String>()
     );
-    Ok(Outcome::ok(
-        json!({"name": spec.name, "rows": res.rows, "notes": res.notes}),
+    Outcome::ok(
+        json!({"name": name, "rows": res.rows, "notes": res.notes}),
         text,
-    ))
+    )
+}
+
+/// The parameters a shard records, so that `merge` can check the shards agree and run the
+/// experiment's aggregation with them.
+pub fn params_json(p: &ExperimentParams) -> Value {
+    json!({
+        "trials": p.trials,
+        "seed": p.seed,
+        "site_ratio": p.site_ratio,
+        "parts": p.parts_file.as_ref().map(|f| f.display().to_string()),
+    })
+}
+
+/// The inverse of [`params_json`]; the error says which key is wrong.
+pub fn params_from_json(v: &Value) -> Result<ExperimentParams, String> {
+    let opt_u64 = |k: &str| -> Result<Option<u64>, String> {
+        match &v[k] {
+            Value::Null => Ok(None),
+            x => x
+                .as_u64()
+                .map(Some)
+                .ok_or_else(|| format!("`shard.params.{k}` must be a whole number or null")),
+        }
+    };
+    let seed = opt_u64("seed")?.ok_or("`shard.params.seed` is missing")?;
+    let trials = opt_u64("trials")?
+        .map(|t| usize::try_from(t).map_err(|_| "`shard.params.trials` is too large".to_string()))
+        .transpose()?;
+    let site_ratio = match &v["site_ratio"] {
+        Value::Null => None,
+        x => Some(
+            x.as_f64()
+                .ok_or("`shard.params.site_ratio` must be a number or null")?,
+        ),
+    };
+    let parts_file = match &v["parts"] {
+        Value::Null => None,
+        Value::String(s) => Some(std::path::PathBuf::from(s)),
+        _ => return Err("`shard.params.parts` must be a path or null".into()),
+    };
+    Ok(ExperimentParams {
+        trials,
+        seed,
+        site_ratio,
+        parts_file,
+    })
 }
 
 /// Formats JSON rows as an aligned text table (columns from the first row, in order).

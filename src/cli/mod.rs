@@ -6,6 +6,7 @@ mod check;
 mod coverage;
 mod experiment;
 mod inspect;
+mod merge;
 mod render;
 mod run;
 mod sense_cones;
@@ -13,7 +14,7 @@ mod sense_points;
 mod sense_probe;
 mod stable_poses;
 
-pub use args::{AngleArg, PartArgs, PointArg, PoseArg};
+pub use args::{AngleArg, JobsArgs, PartArgs, PointArg, PoseArg};
 pub use run::INTERRUPTED;
 
 use clap::{Parser, Subcommand};
@@ -63,6 +64,8 @@ pub enum Command {
     Render(render::RenderArgs),
     /// Summarise an MCAP log: topics, schemas, message counts, time span, expectation results.
     Inspect(inspect::InspectArgs),
+    /// Join the `--json` outputs of the shards of one experiment or run (`--shard K/N`).
+    Merge(merge::MergeArgs),
 }
 
 /// `tabletop sense ...`.
@@ -145,5 +148,6 @@ pub fn dispatch(cli: &Cli) -> Result<Outcome, CliError> {
         Command::Experiment(a) => experiment::run(a, &g),
         Command::Render(a) => render::run(a, &g),
         Command::Inspect(a) => inspect::run(a, &g),
+        Command::Merge(a) => merge::run(a, &g),
     }
 }

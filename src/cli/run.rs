@@ -1,14 +1,19 @@
 //! `tabletop run`.
 
+use super::args::JobsArgs;
 use super::{CliError, Globals, Outcome};
-use crate::scenario::{self, RunError, RunOptions};
+use crate::experiments::parallel::Shard;
+use crate::scenario::{self, RunError, RunOptions, RunReport};
 use clap::Args;
-use serde_json::json;
+use rayon::prelude::*;
+use serde_json::{json, Value};
 use std::path::PathBuf;
-use std::sync::atomic::AtomicBool;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 /// Run scenario files headless: one MCAP log each (`logs/<scenario>.mcap`), then check their
-/// expectations. A folder runs every `*.toml` in it, in name order.
+/// expectations. A folder runs every `*.toml` in it, in name order. Scenarios run in parallel
+/// (`--jobs`) and are reported in file order; `--shard K/N` runs every N-th file from the K-th,
+/// and `tabletop merge` joins the shards' `--json` outputs into the document of one whole run.
 ///
 /// Exit code 0 when every expectation of every scenario held, 1 when one failed or a run
 /// faulted (its log is still complete), 2 when a file is malformed (no log is written for it).
@@ -22,6 +27,11 @@ pub struct RunArgs {
     /// Where the logs go.
     #[arg(long, default_value = "logs", value_name = "DIR")]
     pub log_dir: PathBuf,
+    #[command(flatten)]
+    pub jobs: JobsArgs,
+    /// Run only shard K of N (1-based): files K, K+N, K+2N, ... of the sorted list.
+    #[arg(long, value_name = "K/N")]
+    pub shard: Option<Shard>,
 }
 
 /// Set by the SIGINT handler: runs stop at the next step and finish their logs.
@@ -54,7 +64,8 @@ pub fn expand(paths: &[PathBuf]) -> Result<Vec<PathBuf>, CliError> {
 
 pub fn run(a: &RunArgs, g: &Globals) -> Result<Outcome, CliError> {
     let files = expand(&a.scenarios)?;
-    // Validate everything before running anything: bad input writes no log.
+    // Validate everything before running anything: bad input writes no log. Every shard checks
+    // every file, so all shards agree on what the batch is.
     let mut scenarios = Vec::new();
     for f in &files {
         let sc = scenario::load_scenario(f).map_err(|e| CliError::Input(e.to_string()))?;
@@ -75,61 +86,115 @@ pub fn run(a: &RunArgs, g: &Globals) -> Result<Outcome, CliError> {
     let opts = RunOptions {
         log_dir: a.log_dir.clone(),
     };
-    let mut reports = Vec::new();
-    let mut text = String::new();
+    let shard = a.shard.unwrap_or_else(Shard::whole);
+    let mine = shard.slice(scenarios.len());
+    // Scenarios run in parallel; reports come back in file order. One that has not started when
+    // SIGINT arrives does not start.
+    let runs: Vec<Option<Result<RunReport, CliError>>> = a.jobs.pool()?.install(|| {
+        mine.par_iter()
+            .map(|&i| {
+                let sc = &scenarios[i];
+                if INTERRUPTED.load(Ordering::SeqCst) {
+                    return None;
+                }
+                if !g.quiet && !g.json {
+                    eprintln!("running {} ...", sc.name);
+                }
+                Some(
+                    scenario::run_scenario(sc, &opts, Some(&INTERRUPTED)).map_err(|e| match e {
+                        RunError::Input { .. } => CliError::Input(e.to_string()),
+                        RunError::Log(e) => CliError::Internal(e.to_string()),
+                    }),
+                )
+            })
+            .collect()
+    });
+    let (mut reports, mut ran) = (Vec::new(), Vec::new());
     let mut interrupted = false;
-    for sc in &scenarios {
-        if !g.quiet && !g.json {
-            eprintln!("running {} ...", sc.name);
-        }
-        let r = scenario::run_scenario(sc, &opts, Some(&INTERRUPTED)).map_err(|e| match e {
-            RunError::Input { .. } => CliError::Input(e.to_string()),
-            RunError::Log(e) => CliError::Internal(e.to_string()),
-        })?;
-        text.push_str(&format!(
-            "{} {}  ({:.2} s simulated, {} steps) -> {}\n",
-            if r.passed { "PASS" } else { "FAIL" },
-            r.name,
-            r.sim_time,
-            r.steps,
-            r.log.display()
-        ));
-        for e in &r.expectations {
-            text.push_str(&format!(
-                "  [{}] {}\n        {}\n",
-                if e.passed { "ok" } else { "FAILED" },
-                e.what,
-                e.detail
-            ));
-        }
-        interrupted |= r.interrupted;
-        reports.push(r);
-        if interrupted {
-            break;
+    for (r, &i) in runs.into_iter().zip(&mine) {
+        match r {
+            Some(r) => {
+                let r = r?;
+                interrupted |= r.interrupted;
+                reports.push(r);
+                ran.push(i);
+            }
+            None => interrupted = true,
         }
     }
-    let passed = reports.iter().all(|r| r.passed);
-    let json = json!({
-        "scenarios": reports.iter().map(|r| json!({
-            "name": r.name,
-            "passed": r.passed,
-            "log": r.log.display().to_string(),
-            "fault": r.fault,
-            "sim_time": r.sim_time,
-            "steps": r.steps,
-            "final_poses": r.final_poses.iter().map(|(n, p)| json!({"part": n, "x": p.x, "y": p.y, "theta": p.theta})).collect::<Vec<_>>(),
-            "expectations": r.expectations.iter().map(|e| json!({"what": e.what, "passed": e.passed, "detail": e.detail})).collect::<Vec<_>>(),
-        })).collect::<Vec<_>>(),
-        "passed": passed,
-    });
-    let n_pass = reports.iter().filter(|r| r.passed).count();
+    let mut out = outcome(reports.iter().map(report_json).collect(), interrupted);
+    if let Some(shard) = a.shard {
+        out.json["shard"] = json!({
+            "index": shard.index,
+            "count": shard.count,
+            "version": env!("CARGO_PKG_VERSION"),
+            "files": files.iter().map(|f| f.display().to_string()).collect::<Vec<_>>(),
+            "ran": ran,
+            "interrupted": interrupted,
+        });
+        out.text.push_str(&format!(
+            "shard {shard}: {} of {} scenario files; `tabletop merge` joins the --json outputs of all {} shards\n",
+            reports.len(),
+            files.len(),
+            shard.count
+        ));
+    }
+    Ok(out)
+}
+
+/// One scenario's entry in the `run` document.
+fn report_json(r: &RunReport) -> Value {
+    json!({
+        "name": r.name,
+        "passed": r.passed,
+        "log": r.log.display().to_string(),
+        "fault": r.fault,
+        "sim_time": r.sim_time,
+        "steps": r.steps,
+        "final_poses": r.final_poses.iter().map(|(n, p)| json!({"part": n, "x": p.x, "y": p.y, "theta": p.theta})).collect::<Vec<_>>(),
+        "expectations": r.expectations.iter().map(|e| json!({"what": e.what, "passed": e.passed, "detail": e.detail})).collect::<Vec<_>>(),
+    })
+}
+
+/// The `run` outcome from the scenarios' entries, in file order: the JSON document, the text
+/// for people and the exit code. `tabletop merge` builds a joined run's outcome with it too.
+pub fn outcome(scenarios: Vec<Value>, interrupted: bool) -> Outcome {
+    let mut text = String::new();
+    for s in &scenarios {
+        let passed = s["passed"].as_bool() == Some(true);
+        text.push_str(&format!(
+            "{} {}  ({:.2} s simulated, {} steps) -> {}\n",
+            if passed { "PASS" } else { "FAIL" },
+            s["name"].as_str().unwrap_or_default(),
+            s["sim_time"].as_f64().unwrap_or(f64::NAN),
+            s["steps"],
+            s["log"].as_str().unwrap_or_default(),
+        ));
+        for e in s["expectations"].as_array().into_iter().flatten() {
+            text.push_str(&format!(
+                "  [{}] {}\n        {}\n",
+                if e["passed"].as_bool() == Some(true) {
+                    "ok"
+                } else {
+                    "FAILED"
+                },
+                e["what"].as_str().unwrap_or_default(),
+                e["detail"].as_str().unwrap_or_default(),
+            ));
+        }
+    }
+    let n_pass = scenarios
+        .iter()
+        .filter(|s| s["passed"].as_bool() == Some(true))
+        .count();
+    let passed = n_pass == scenarios.len();
     text.push_str(&format!(
         "{} of {} scenarios passed\n",
         n_pass,
-        reports.len()
+        scenarios.len()
     ));
-    Ok(Outcome {
-        json,
+    Outcome {
+        json: json!({"scenarios": scenarios, "passed": passed}),
         text,
         code: if interrupted {
             130
@@ -138,5 +203,5 @@ pub fn run(a: &RunArgs, g: &Globals) -> Result<Outcome, CliError> {
         } else {
             1
         },
-    })
+    }
 }

@@ -85,7 +85,7 @@ impl Default for TrialSetup {
 }
 
 /// What one trial did.
-#[derive(Clone, Copy, Debug, Default)]
+#[derive(Clone, Copy, Debug, Default, serde::Serialize, serde::Deserialize)]
 pub(crate) struct TrialOutcome {
     /// The part got wholly outside the ring ([`crate::sim::CageStep::released`]).
     pub escaped: bool,
@@ -262,39 +262,19 @@ fn caging_transport(p: &ExperimentParams) -> Result<ExperimentResult, Experiment
         .iter()
         .map(|d| parts_world.single_part(d))
         .collect();
-    let threads = std::thread::available_parallelism()
-        .map_or(1, |n| n.get())
-        .min(8);
-    let next = std::sync::atomic::AtomicUsize::new(0);
-    let mut results: Vec<Option<Result<TrialOutcome, ExperimentError>>> =
-        (0..jobs.len()).map(|_| None).collect();
-    let slots = std::sync::Mutex::new(&mut results);
-    std::thread::scope(|sc| {
-        for _ in 0..threads {
-            sc.spawn(|| loop {
-                let j = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-                if j >= jobs.len() {
-                    break;
-                }
-                let (pi, ri, t) = jobs[j];
-                let def = &parts_world.parts[pi];
-                let out = run_trial(
-                    &worlds[pi],
-                    def,
-                    phis[pi],
-                    ratios[ri],
-                    &setup,
-                    trial_seed(p.seed, pi, ri, t),
-                    &mut |_, _, _| {},
-                );
-                slots.lock().expect("no thread panics holding it")[j] = Some(out);
-            });
-        }
-    });
-    let mut outcomes = Vec::with_capacity(jobs.len());
-    for r in results {
-        outcomes.push(r.expect("every job ran")?);
-    }
+    // Every trial is seeded from its indices, so they run in any order, on any core or shard.
+    let outcomes = super::parallel::trials(jobs.len(), |j| {
+        let (pi, ri, t) = jobs[j];
+        run_trial(
+            &worlds[pi],
+            &parts_world.parts[pi],
+            phis[pi],
+            ratios[ri],
+            &setup,
+            trial_seed(p.seed, pi, ri, t),
+            &mut |_, _, _| {},
+        )
+    })?;
     let mut res = ExperimentResult::default();
     // Escapes above ratio 1, counted per part, in catalogue order.
     let mut escapes_above = vec![0usize; parts_world.parts.len()];

@@ -3,7 +3,7 @@
 //! (Goldberg 1993), how large their basins are, and how many conveyor fences orient them
 //! (Berretty et al. 2001). The Rapier drop experiment `feeding-corner` is built on the simulator.
 
-use super::{ExperimentError, ExperimentParams, ExperimentResult, ExperimentSpec};
+use super::{parallel, ExperimentError, ExperimentParams, ExperimentResult, ExperimentSpec};
 use crate::feeding::{
     corner_stable_poses, fence_stable_poses, plan_fence_feeder, FeederConfig, FeedingError,
 };
@@ -63,25 +63,36 @@ fn stable_counts(p: &ExperimentParams) -> Result<ExperimentResult, ExperimentErr
     if trials == 0 {
         return Err(ExperimentError::Input("--trials must be at least 1".into()));
     }
+    // Part `t` of source `k` is trial `k · trials + t`, drawn from its own stream.
+    let outs: Vec<(usize, usize, usize, f64)> = parallel::trials(SOURCES.len() * trials, |j| {
+        let (k, t) = (j / trials, j % trials);
+        let (source, n) = SOURCES[k];
+        let mut rng =
+            ChaCha8Rng::seed_from_u64(parallel::trial_seed(p.seed, &[k as u64, t as u64]));
+        let part = draw(&mut rng, source, n);
+        let c = corner_stable_poses(&part, std::f64::consts::FRAC_PI_4)
+            .map_err(|e| ExperimentError::Internal(e.to_string()))?;
+        let f = fence_stable_poses(&part, std::f64::consts::FRAC_PI_2)
+            .map_err(|e| ExperimentError::Internal(e.to_string()))?;
+        let share = c
+            .poses
+            .iter()
+            .map(|q| q.basin.fraction())
+            .fold(0.0, f64::max);
+        Ok((
+            c.poses.len(),
+            f.poses.len(),
+            part.convex_hull().len(),
+            share,
+        ))
+    })?;
     let mut rows = Vec::new();
-    for (source, n) in SOURCES {
-        let mut rng = ChaCha8Rng::seed_from_u64(p.seed);
-        let (mut corner, mut fence, mut hull, mut share) = (Vec::new(), Vec::new(), 0.0, 0.0);
-        for _ in 0..trials {
-            let part = draw(&mut rng, source, n);
-            let c = corner_stable_poses(&part, std::f64::consts::FRAC_PI_4)
-                .map_err(|e| ExperimentError::Internal(e.to_string()))?;
-            let f = fence_stable_poses(&part, std::f64::consts::FRAC_PI_2)
-                .map_err(|e| ExperimentError::Internal(e.to_string()))?;
-            hull += part.convex_hull().len() as f64;
-            share += c
-                .poses
-                .iter()
-                .map(|q| q.basin.fraction())
-                .fold(0.0, f64::max);
-            corner.push(c.poses.len());
-            fence.push(f.poses.len());
-        }
+    for (k, (source, _)) in SOURCES.into_iter().enumerate() {
+        let mine = &outs[k * trials..(k + 1) * trials];
+        let corner: Vec<usize> = mine.iter().map(|o| o.0).collect();
+        let fence: Vec<usize> = mine.iter().map(|o| o.1).collect();
+        let hull: f64 = mine.iter().map(|o| o.2 as f64).sum();
+        let share: f64 = mine.iter().map(|o| o.3).sum();
         let mean = |v: &[usize]| v.iter().sum::<usize>() as f64 / v.len() as f64;
         rows.push(json!({
             "source": source,
@@ -111,26 +122,38 @@ fn fence_design(p: &ExperimentParams) -> Result<ExperimentResult, ExperimentErro
         return Err(ExperimentError::Input("--trials must be at least 1".into()));
     }
     let cfg = FeederConfig::default();
-    let mut rows = Vec::new();
-    for (source, n) in [SOURCES[0], SOURCES[2], SOURCES[4], SOURCES[5]] {
-        let mut rng = ChaCha8Rng::seed_from_u64(p.seed);
-        let (mut lengths, mut margins, mut failed, mut classes) = (Vec::new(), 0.0, 0, 0.0);
-        for _ in 0..trials {
-            let part = draw(&mut rng, source, n);
-            match plan_fence_feeder(&part, &cfg) {
-                Ok(plan) => {
-                    lengths.push(plan.fences.len());
-                    margins += if plan.margin.is_finite() {
-                        plan.margin
-                    } else {
-                        std::f64::consts::PI
-                    };
-                    classes += plan.classes as f64;
-                }
-                Err(FeedingError::NoFencePlan { .. }) => failed += 1,
-                Err(e) => return Err(ExperimentError::Internal(e.to_string())),
-            }
+    let sources = [SOURCES[0], SOURCES[2], SOURCES[4], SOURCES[5]];
+    // Part `t` of source `k` is trial `k · trials + t`: its plan's (fences, margin, classes),
+    // or `None` when no plan exists.
+    let outs: Vec<Option<(usize, f64, usize)>> = parallel::trials(sources.len() * trials, |j| {
+        let (k, t) = (j / trials, j % trials);
+        let (source, n) = sources[k];
+        let mut rng =
+            ChaCha8Rng::seed_from_u64(parallel::trial_seed(p.seed, &[k as u64, t as u64]));
+        let part = draw(&mut rng, source, n);
+        match plan_fence_feeder(&part, &cfg) {
+            // An unbounded margin counts as π.
+            Ok(plan) => Ok(Some((
+                plan.fences.len(),
+                if plan.margin.is_finite() {
+                    plan.margin
+                } else {
+                    std::f64::consts::PI
+                },
+                plan.classes,
+            ))),
+            Err(FeedingError::NoFencePlan { .. }) => Ok(None),
+            Err(e) => Err(ExperimentError::Internal(e.to_string())),
         }
+    })?;
+    let mut rows = Vec::new();
+    for (k, (source, _)) in sources.into_iter().enumerate() {
+        let mine = &outs[k * trials..(k + 1) * trials];
+        let planned: Vec<(usize, f64, usize)> = mine.iter().flatten().copied().collect();
+        let failed = mine.len() - planned.len();
+        let lengths: Vec<usize> = planned.iter().map(|o| o.0).collect();
+        let margins: f64 = planned.iter().map(|o| o.1).sum();
+        let classes: f64 = planned.iter().map(|o| o.2 as f64).sum();
         let k = lengths.len().max(1) as f64;
         rows.push(json!({
             "source": source,

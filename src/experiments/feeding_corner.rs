@@ -2,7 +2,7 @@
 //! random orientations under a tilted-tray push in Rapier, and compare where it rests with the
 //! analytic stable poses (Jia & Erdmann 1994, §3.1, Fig. 7).
 
-use super::{ExperimentError, ExperimentParams, ExperimentResult, ExperimentSpec};
+use super::{parallel, ExperimentError, ExperimentParams, ExperimentResult, ExperimentSpec};
 use crate::feeding::{corner_stable_poses, match_pose};
 use crate::geometry::{Pose, Vector};
 use crate::scenario::{load_world, World};
@@ -87,26 +87,35 @@ fn run_experiment(p: &ExperimentParams) -> Result<ExperimentResult, ExperimentEr
     let trials = p.trials.unwrap_or(200);
     let corner = Path::new("worlds/corner.toml");
     let world = load_world(corner).map_err(|e| ExperimentError::Input(e.to_string()))?;
-    let mut rng = ChaCha8Rng::seed_from_u64(p.seed);
+    let accel = |def: &crate::scenario::PartDef| {
+        if def.polygon.is_convex() {
+            4000.0
+        } else {
+            8000.0
+        }
+    };
+    // Drop `t` of part `k` is trial `k · trials + t`, with its own stream.
+    let drops: Vec<(Option<usize>, bool)> = parallel::trials(world.parts.len() * trials, |j| {
+        let (k, t) = (j / trials, j % trials);
+        let def = &world.parts[k];
+        let mut rng =
+            ChaCha8Rng::seed_from_u64(parallel::trial_seed(p.seed, &[k as u64, t as u64]));
+        let d = drop_once(&world, &def.name, accel(def), &mut rng)
+            .map_err(ExperimentError::Internal)?;
+        Ok((d.matched, d.settled))
+    })?;
     let mut rows = Vec::new();
-    for def in &world.parts {
+    for (k, def) in world.parts.iter().enumerate() {
         let cp = corner_stable_poses(&def.polygon, std::f64::consts::FRAC_PI_4)
             .map_err(|e| ExperimentError::Internal(e.to_string()))?;
         let mut hits = vec![0usize; cp.poses.len()];
         let (mut other, mut unsettled) = (0, 0);
-        let accel = if def.polygon.is_convex() {
-            4000.0
-        } else {
-            8000.0
-        };
-        for _ in 0..trials {
-            let d =
-                drop_once(&world, &def.name, accel, &mut rng).map_err(ExperimentError::Internal)?;
-            match d.matched {
-                Some(k) => hits[k] += 1,
-                None => other += 1,
+        for &(matched, settled) in &drops[k * trials..(k + 1) * trials] {
+            match matched {
+                Some(i) if i < hits.len() => hits[i] += 1,
+                _ => other += 1,
             }
-            unsettled += usize::from(!d.settled);
+            unsettled += usize::from(!settled);
         }
         rows.push(json!({
             "part": def.name,

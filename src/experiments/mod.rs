@@ -1,11 +1,14 @@
 //! Experiments that reproduce the papers' tables and run sweeps: the registry behind
-//! `tabletop experiment NAME`. Each area registers its experiments in its own file.
+//! `tabletop experiment NAME`. Each area registers its experiments in its own file; sweeps run
+//! their trials through [`parallel::trials`], which spreads them over the cores and lets
+//! `--shard K/N` and `tabletop merge` split them across machines.
 
 mod caging;
 mod caging_transport;
 mod feeding;
 pub mod feeding_corner;
 mod inscription;
+pub mod parallel;
 mod probing;
 mod sampling;
 
@@ -42,6 +45,10 @@ pub enum ExperimentError {
     /// Something failed that should not.
     #[error("{0}")]
     Internal(String),
+    /// Not a failure: a shard's trials ran and were recorded (see [`parallel::run_shard`]); the
+    /// rows come from `tabletop merge`. Experiments pass it on with `?`.
+    #[error("this shard's trials are recorded; its rows come from `tabletop merge`")]
+    Sharded,
 }
 
 /// One registered experiment.

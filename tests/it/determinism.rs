@@ -1,12 +1,29 @@
-//! Determinism: the same scenario run twice (also on two threads at once) gives identical decoded
-//! logs, and its final body transforms hash to a committed value.
+//! Determinism, scenario by scenario: every scenario under `scenarios/` run twice gives identical
+//! decoded logs, and so do runs spread over several threads at once; and each scenario's final
+//! body transforms hash to the value committed for it in [`GOLDEN`].
 //!
-//! Re-minting the golden hash: a deliberate change to the physics (Rapier version, friction
-//! model, timestep) changes it. Run `cargo test --test it determinism -- --nocapture`, read the
-//! `final transforms hash` line, put it in `GOLDEN` below, and say why in the commit message.
+//! A new scenario needs its golden hash: the test `every_scenario_matches_its_golden_hash`
+//! fails, naming it and printing the line to paste into `GOLDEN`. Re-minting deliberately (a
+//! change to the physics, such as the Rapier version, the friction model or a timestep, or to a
+//! scenario): run `cargo test --release --test it determinism`, check that the runs still do
+//! what the scenarios expect, replace the lines the failure prints, and say why in the commit
+//! message. docs/scale.md says the same.
 
-use super::{root, scratch};
+use super::{root, scratch, tomls};
+use rayon::prelude::*;
+use std::sync::OnceLock;
+use tabletop::log::DecodedMessage;
 use tabletop::scenario::{load_scenario, run_scenario, RunOptions};
+
+/// The committed hash of each scenario's final transforms ([`transforms_hash`]), by scenario
+/// name, in name order.
+const GOLDEN: &[(&str, u64)] = &[
+    ("corner_cones", 0xe0ed_d236_f9a2_0184),
+    ("corner_detectors", 0x086c_1936_eea9_c216),
+    ("corner_drop", 0x7852_5a00_8cd6_6085),
+    ("corner_nonconvex", 0xdb18_f575_89ad_5de1),
+    ("pusher_square", 0x326a_6496_df25_cb12),
+];
 
 /// FNV-1a over the bit patterns of every part's final (x, y, θ), in placement order.
 fn transforms_hash(poses: &[(String, tabletop::geometry::Pose)]) -> u64 {
@@ -24,47 +41,163 @@ fn transforms_hash(poses: &[(String, tabletop::geometry::Pose)]) -> u64 {
     h
 }
 
-const SCENARIO: &str = "scenarios/corner_drop.toml";
-const GOLDEN: u64 = 0x7852_5a00_8cd6_6085;
-
-fn run_once(tag: &str) -> (Vec<tabletop::log::DecodedMessage>, u64) {
-    let sc = load_scenario(&root().join(SCENARIO)).unwrap();
-    let dir = scratch(tag);
-    let r = run_scenario(&sc, &RunOptions { log_dir: dir }, None).unwrap();
-    (
-        tabletop::log::decode_all(&r.log).unwrap(),
-        transforms_hash(&r.final_poses),
-    )
+/// A hash as it is written in [`GOLDEN`]: `0x7852_5a00_8cd6_6085`.
+fn hex(h: u64) -> String {
+    let s = format!("{h:016x}");
+    format!("0x{}_{}_{}_{}", &s[0..4], &s[4..8], &s[8..12], &s[12..16])
 }
 
-#[test]
-fn same_scenario_twice_gives_identical_decoded_logs() {
-    let (a, ha) = run_once("det-a");
-    let (b, hb) = run_once("det-b");
-    assert!(!a.is_empty());
-    assert_eq!(a.len(), b.len());
-    for (x, y) in a.iter().zip(&b) {
-        assert_eq!(x, y);
+/// One scenario's run: its name, decoded log and final-transforms hash.
+struct Run {
+    name: String,
+    log: Vec<DecodedMessage>,
+    hash: u64,
+}
+
+/// Runs every scenario once, writing logs under `tag` (one folder per copy, so runs of the same
+/// scenario at once cannot share a path).
+fn run_one(file: &std::path::Path, dir: std::path::PathBuf) -> Run {
+    let sc = load_scenario(file).unwrap_or_else(|e| panic!("{e}"));
+    let r = run_scenario(&sc, &RunOptions { log_dir: dir }, None)
+        .unwrap_or_else(|e| panic!("{}: {e}", file.display()));
+    Run {
+        name: sc.name.clone(),
+        log: tabletop::log::decode_all(&r.log).unwrap_or_else(|e| panic!("{e}")),
+        hash: transforms_hash(&r.final_poses),
     }
-    assert_eq!(ha, hb);
+}
+
+fn scenario_files() -> Vec<std::path::PathBuf> {
+    tomls(&root().join("scenarios"))
+}
+
+/// Every scenario, one after another on this thread: computed once, shared by the tests.
+fn sequential() -> &'static [Run] {
+    static RUNS: OnceLock<Vec<Run>> = OnceLock::new();
+    RUNS.get_or_init(|| {
+        let dir = scratch("det-seq");
+        scenario_files()
+            .iter()
+            .map(|f| run_one(f, dir.clone()))
+            .collect()
+    })
+}
+
+/// The first difference between two decoded logs of scenario `name`, if any.
+fn difference(name: &str, a: &[DecodedMessage], b: &[DecodedMessage]) -> Option<String> {
+    if let Some((i, (x, y))) = a.iter().zip(b).enumerate().find(|(_, (x, y))| x != y) {
+        return Some(format!("{name}: message {i} differs:\n  {x:?}\n  {y:?}"));
+    }
+    (a.len() != b.len()).then(|| format!("{name}: {} messages vs {}", a.len(), b.len()))
+}
+
+/// Compares computed hashes with the golden table: `Err` holds a message that names every
+/// scenario without a golden hash, with a wrong one, and every golden line without a scenario,
+/// with the lines to paste.
+fn check_goldens(found: &[(String, u64)], golden: &[(&str, u64)]) -> Result<(), String> {
+    let mut msg = Vec::new();
+    for (name, h) in found {
+        match golden.iter().find(|(n, _)| n == name) {
+            None => msg.push(format!(
+                "scenario `{name}` has no golden hash: if its run is as intended, add this line \
+                 to GOLDEN in tests/it/determinism.rs:\n    (\"{name}\", {}),",
+                hex(*h)
+            )),
+            Some((_, g)) if g != h => msg.push(format!(
+                "scenario `{name}`: final transforms hash {} but GOLDEN has {}: the physics or the \
+                 scenario changed. If deliberately, replace its line in tests/it/determinism.rs with\n    \
+                 (\"{name}\", {}),\nand say why in the commit message",
+                hex(*h),
+                hex(*g),
+                hex(*h)
+            )),
+            Some(_) => {}
+        }
+    }
+    for (name, _) in golden {
+        if !found.iter().any(|(n, _)| n == name) {
+            msg.push(format!(
+                "GOLDEN has `{name}`, but no scenario under scenarios/ has that name: remove its line"
+            ));
+        }
+    }
+    if msg.is_empty() {
+        Ok(())
+    } else {
+        Err(msg.join("\n"))
+    }
 }
 
 #[test]
-fn runs_on_two_threads_agree() {
-    let t1 = std::thread::spawn(|| run_once("det-t1"));
-    let t2 = std::thread::spawn(|| run_once("det-t2"));
-    let (a, ha) = t1.join().unwrap();
-    let (b, hb) = t2.join().unwrap();
-    assert_eq!(a, b);
-    assert_eq!(ha, hb);
+fn every_scenario_matches_its_golden_hash() {
+    let found: Vec<(String, u64)> = sequential()
+        .iter()
+        .map(|r| (r.name.clone(), r.hash))
+        .collect();
+    assert!(!found.is_empty());
+    if let Err(m) = check_goldens(&found, GOLDEN) {
+        panic!("{m}\n(see the doc comment of tests/it/determinism.rs)");
+    }
 }
 
 #[test]
-fn final_transforms_match_the_committed_hash() {
-    let (_, h) = run_once("det-golden");
-    println!("final transforms hash: {h:#018x}");
+fn the_golden_check_names_what_is_missing_wrong_or_stale() {
+    let found = vec![
+        ("a".to_string(), 0x1234_5678_9abc_def0),
+        ("b".to_string(), 7),
+    ];
     assert_eq!(
-        h, GOLDEN,
-        "physics changed: see this module's doc to re-mint deliberately"
+        check_goldens(&found, &[("a", 0x1234_5678_9abc_def0), ("b", 7)]),
+        Ok(())
     );
+    let m = check_goldens(&found, &[("a", 0x1234_5678_9abc_def0)]).unwrap_err();
+    assert!(m.contains("scenario `b` has no golden hash"), "{m}");
+    assert!(m.contains("(\"b\", 0x0000_0000_0000_0007),"), "{m}");
+    let m = check_goldens(&found, &[("a", 1), ("b", 7), ("c", 3)]).unwrap_err();
+    assert!(m.contains("(\"a\", 0x1234_5678_9abc_def0),"), "{m}");
+    assert!(m.contains("GOLDEN has 0x0000_0000_0000_0001"), "{m}");
+    assert!(m.contains("GOLDEN has `c`"), "{m}");
+    assert!(!m.contains("`b`"), "{m}");
+}
+
+#[test]
+fn every_scenario_run_twice_gives_identical_decoded_logs() {
+    let dir = scratch("det-again");
+    let mut diffs = Vec::new();
+    for (f, a) in scenario_files().iter().zip(sequential()) {
+        let b = run_one(f, dir.clone());
+        assert!(!a.log.is_empty(), "{}: empty log", a.name);
+        diffs.extend(difference(&a.name, &a.log, &b.log));
+        if a.hash != b.hash {
+            diffs.push(format!("{}: final transforms differ", a.name));
+        }
+    }
+    assert!(diffs.is_empty(), "{}", diffs.join("\n"));
+}
+
+#[test]
+fn every_scenario_spread_over_threads_gives_the_sequential_logs() {
+    // Every scenario twice at once, on three threads, in whatever order they get scheduled.
+    let files = scenario_files();
+    let jobs: Vec<(usize, usize)> = (0..files.len()).flat_map(|i| [(i, 0), (i, 1)]).collect();
+    let dirs = [scratch("det-par-0"), scratch("det-par-1")];
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(3)
+        .build()
+        .unwrap();
+    let runs: Vec<Run> = pool.install(|| {
+        jobs.par_iter()
+            .map(|&(i, c)| run_one(&files[i], dirs[c].clone()))
+            .collect()
+    });
+    let seq = sequential();
+    let mut diffs = Vec::new();
+    for (&(i, c), r) in jobs.iter().zip(&runs) {
+        let name = format!("{} (copy {c} on the pool)", seq[i].name);
+        diffs.extend(difference(&name, &seq[i].log, &r.log));
+        if seq[i].hash != r.hash {
+            diffs.push(format!("{name}: final transforms differ"));
+        }
+    }
+    assert!(diffs.is_empty(), "{}", diffs.join("\n"));
 }

@@ -6,6 +6,7 @@ mod determinism;
 mod identify;
 mod log;
 mod scenarios;
+mod shard;
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
