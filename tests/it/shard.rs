@@ -216,7 +216,7 @@ fn merge_rejects_shards_that_do_not_belong_together() {
     assert_exit_2_naming(&merge(&[a.clone(), trials.clone()], false), &name(&trials));
     let other = one(
         "other",
-        &["experiment", "feeding-fence-design", "--trials", "1"],
+        &["experiment", "feeding-corner", "--trials", "1"],
         "2/2",
     );
     assert_exit_2_naming(&merge(&[a.clone(), other.clone()], false), &name(&other));
