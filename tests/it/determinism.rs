@@ -18,6 +18,8 @@ use tabletop::scenario::{load_scenario, run_scenario, RunOptions};
 /// The committed hash of each scenario's final transforms ([`transforms_hash`]), by scenario
 /// name, in name order.
 const GOLDEN: &[(&str, u64)] = &[
+    ("cage_s_convex", 0x98c7_f127_ed08_896c),
+    ("cage_s_nonconvex", 0xe207_cda6_a817_87be),
     ("corner_cones", 0xe0ed_d236_f9a2_0184),
     ("corner_detectors", 0x086c_1936_eea9_c216),
     ("corner_drop", 0x7852_5a00_8cd6_6085),
@@ -200,4 +202,19 @@ fn every_scenario_spread_over_threads_gives_the_sequential_logs() {
         }
     }
     assert!(diffs.is_empty(), "{}", diffs.join("\n"));
+}
+
+/// The caging transports (seeded robot errors and delays, seeded gusts) are among the scenarios
+/// the tests above repeat, with their cage and disturbance topics in the log.
+#[test]
+fn cage_transport_logs_are_among_those_repeated() {
+    let files = scenario_files();
+    let i = files
+        .iter()
+        .position(|f| f.ends_with("scenarios/cage_s_nonconvex.toml"))
+        .expect("scenarios/cage_s_nonconvex.toml exists");
+    let log = &sequential()[i].log;
+    assert!(
+        log.iter().any(|m| m.topic == "/cage") && log.iter().any(|m| m.topic == "/disturbance")
+    );
 }
