@@ -92,12 +92,22 @@ pub fn signed_distance(outer: &[Point], holes: &[Vec<Point>], p: &Point) -> f64 
 /// assert!((c.radius - 2.0).abs() <= 1e-6);
 /// assert!((c.centre - pt(2.0, 2.0)).norm() < 1e-3);
 /// ```
+///
+/// An empty `outer` bounds no region: the answer is then a zero circle at the origin whose
+/// `bound` is infinite (nothing is known of the largest radius).
 pub fn largest_inscribed_circle(
     outer: &[Point],
     holes: &[Vec<Point>],
     precision: f64,
 ) -> InscribedCircle {
-    let mut lo = outer[0];
+    let Some(&first) = outer.first() else {
+        return InscribedCircle {
+            centre: Point::origin(),
+            radius: 0.0,
+            bound: f64::INFINITY,
+        };
+    };
+    let mut lo = first;
     let mut hi = outer[0];
     for p in outer {
         lo = Point::new(lo.x.min(p.x), lo.y.min(p.y));

@@ -125,7 +125,9 @@ pub fn build_world(sc: &Scenario) -> Result<SimWorld, RunError> {
                             last = None;
                             break;
                         }
-                        Err(e @ SimError::Overlap { .. }) => last = Some(e),
+                        Err(e @ (SimError::Overlap { .. } | SimError::OffTable { .. })) => {
+                            last = Some(e)
+                        }
                         Err(e) => return Err(input(p.line, format!("key `place[{i}]`: {e}"))),
                     }
                 }

@@ -2,7 +2,7 @@
 //! and expectations. Every key is documented in `scenarios/README.md`.
 
 use super::source::{FileError, Source};
-use super::values::{Angle, Num, PoseValue, Pt};
+use super::values::{Angle, Num, Pair, PoseValue, Pt};
 use super::world::{
     finite_pose, finite_pt, load_world, opt_nonneg, opt_positive, positive, stem, World,
 };
@@ -48,9 +48,9 @@ struct PlaceFile {
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RandomPose {
-    x: [f64; 2],
-    y: [f64; 2],
-    theta: [Angle; 2],
+    x: Pair<f64>,
+    y: Pair<f64>,
+    theta: Pair<Angle>,
 }
 
 /// One `[[step]]` table. Keys are checked against the action's own list after parsing, so an
@@ -452,7 +452,8 @@ pub fn scenario_from_source(src: &Source) -> Result<Scenario, FileError> {
                 ),
             )
         } else {
-            e
+            // Named at this key, with the world's own file, line and key inside.
+            src.error(m.world.span(), format!("key `scenario.world`: {e}"))
         }
     })?;
     let timestep = opt_positive(src, &m.timestep, "scenario.timestep", 1.0 / 240.0)?;
@@ -465,8 +466,16 @@ pub fn scenario_from_source(src: &Source) -> Result<Scenario, FileError> {
     }
     let duration = opt_positive(src, &m.duration, "scenario.duration", 60.0)?;
     if duration / timestep > 1e8 {
-        let n = m.duration.as_ref().unwrap();
-        return Err(src.error(n.span(), "key `scenario.duration`: more than 1e8 steps"));
+        // Blame the key that was written: the duration, or a tiny timestep under the default.
+        let (span, key) = match (&m.duration, &m.timestep) {
+            (Some(n), _) => (n.span(), "scenario.duration"),
+            (None, Some(n)) => (n.span(), "scenario.timestep"),
+            (None, None) => (m.world.span(), "scenario"),
+        };
+        return Err(src.error(
+            span,
+            format!("key `{key}`: duration / timestep is more than 1e8 steps"),
+        ));
     }
     let log_every = match &m.log_every {
         Some(s) if *s.get_ref() == 0 => {
@@ -501,7 +510,7 @@ pub fn scenario_from_source(src: &Source) -> Result<Scenario, FileError> {
             ));
         }
         let pose = match (&p.pose, &p.random) {
-            (Some(ps), None) => PoseSpec::Fixed(finite_pose(src, ps, "place.pose")?),
+            (Some(ps), None) => PoseSpec::Fixed(finite_pose(src, ps, &format!("place[{i}].pose"))?),
             (None, Some(r)) => {
                 let rr = r.get_ref();
                 let ok = |a: f64, b: f64| a.is_finite() && b.is_finite() && a <= b;

@@ -348,6 +348,12 @@ pub fn load_world(path: &Path) -> Result<World, FileError> {
 
 /// Validates a world from its text (the path names it in errors).
 pub fn world_from_source(src: &Source) -> Result<World, FileError> {
+    world_importing(src, &[])
+}
+
+/// Validates a world that `importers` (outermost first) import through `parts_from`; an import
+/// of any of them is a cycle, reported instead of recursing without end.
+fn world_importing(src: &Source, importers: &[PathBuf]) -> Result<World, FileError> {
     let f: WorldFile = src.parse()?;
     let mut names: Vec<(String, std::ops::Range<usize>)> = Vec::new();
     let mut warnings = Vec::new();
@@ -370,7 +376,22 @@ pub fn world_from_source(src: &Source) -> Result<World, FileError> {
                 format!("key `world.parts_from`: {} not found", ipath.display()),
             ));
         }
-        let other = load_world(&ipath)?;
+        let canonical = ipath.canonicalize().unwrap_or_else(|_| ipath.clone());
+        if importers.contains(&canonical) {
+            return Err(src.error(
+                inc.span(),
+                format!(
+                    "key `world.parts_from`: importing {} makes an import cycle",
+                    ipath.display()
+                ),
+            ));
+        }
+        let mut chain = importers.to_vec();
+        chain.push(src.path.canonicalize().unwrap_or_else(|_| src.path.clone()));
+        // An error inside the imported file keeps its own place and is reported at this import.
+        let other = Source::read(&ipath)
+            .and_then(|isrc| world_importing(&isrc, &chain))
+            .map_err(|e| src.error(inc.span(), format!("key `world.parts_from`: {e}")))?;
         if !other.fences.is_empty() || !other.pushers.is_empty() {
             return Err(src.error(
                 inc.span(),
@@ -623,7 +644,39 @@ pub(crate) fn polygon_from(
             .map(|p| p.span())
             .unwrap_or_else(|| vs.span())
     };
-    match Polygon::new_with_warnings(pts) {
+    // The same range as every other coordinate of a file (`finite_pt`); non-finite ones are
+    // named by the polygon check below.
+    for (i, v) in pts.iter().enumerate() {
+        if !(v.x.is_finite() && v.y.is_finite()) {
+            break;
+        }
+        if v.x.abs() > MAX_COORD || v.y.abs() > MAX_COORD {
+            return Err(src.error(
+                at(i),
+                format!("key `{key}[{i}]`: {what}: vertex {i} is too far from the origin (coordinates beyond ±1e12 are not supported)"),
+            ));
+        }
+    }
+    // A part smaller than this has a mass and a moment of inertia that underflow or vanish
+    // against the contact tolerances; its orientation tests degenerate too (products of its
+    // coordinates underflow), so a tiny part is named as such rather than as zero area.
+    let finite = || pts.iter().filter(|p| p.x.is_finite() && p.y.is_finite());
+    let span_of = |c: fn(&Point) -> f64| {
+        let lo = finite().map(c).fold(f64::INFINITY, f64::min);
+        let hi = finite().map(c).fold(f64::NEG_INFINITY, f64::max);
+        (hi - lo).max(0.0)
+    };
+    let extent = span_of(|p| p.x).max(span_of(|p| p.y));
+    let too_small = || {
+        src.error(
+            vs.span(),
+            format!("key `{key}`: {what} is too small: its extent {extent:e} is below {MIN_EXTENT:e} world units"),
+        )
+    };
+    match Polygon::new_with_warnings(pts.clone()) {
+        Ok(_) | Err(PolygonError::ZeroArea { .. }) if extent > 0.0 && extent < MIN_EXTENT => {
+            Err(too_small())
+        }
         Ok((p, w)) => {
             for w in w {
                 let crate::geometry::PolygonWarning::CollinearDropped { vertex } = w;
@@ -654,12 +707,18 @@ pub(crate) fn polygon_from(
     }
 }
 
+/// Coordinates beyond this are rejected everywhere in a file.
+const MAX_COORD: f64 = 1e12;
+
+/// The smallest part extent (largest coordinate difference between two vertices) accepted.
+const MIN_EXTENT: f64 = 1e-6;
+
 pub(crate) fn finite_pt(src: &Source, p: &Pt, key: &str) -> Result<Point, FileError> {
     let v = p.get_ref();
     if !(v[0].is_finite() && v[1].is_finite()) {
         return Err(src.error(p.span(), format!("key `{key}`: coordinates must be finite")));
     }
-    if v[0].abs() > 1e12 || v[1].abs() > 1e12 {
+    if v[0].abs() > MAX_COORD || v[1].abs() > MAX_COORD {
         return Err(src.error(
             p.span(),
             format!("key `{key}`: coordinates beyond ±1e12 are not supported"),
@@ -677,7 +736,7 @@ pub(crate) fn finite_pose(
     if !v.is_finite() {
         return Err(src.error(p.span(), format!("key `{key}`: pose must be finite")));
     }
-    if v.x.abs() > 1e12 || v.y.abs() > 1e12 {
+    if v.x.abs() > MAX_COORD || v.y.abs() > MAX_COORD {
         return Err(src.error(
             p.span(),
             format!("key `{key}`: coordinates beyond ±1e12 are not supported"),

@@ -26,6 +26,14 @@ pub enum SimError {
         /// What it overlaps.
         other: String,
     },
+    /// A placed part's centre of mass lies off the table (the first step would fault).
+    #[error("part `{part}` placed at {pose} has its centre of mass off the table")]
+    OffTable {
+        /// The part being placed.
+        part: String,
+        /// Its pose.
+        pose: Pose,
+    },
     /// A name does not exist in the world.
     #[error("no {kind} named `{name}` in the world")]
     Unknown {
@@ -125,6 +133,8 @@ pub struct SimWorld {
     mu_table: f64,
     gravity: f64,
     bounds: Option<(Point, Point)>,
+    /// Cone-sensor sites and probe homes, with what to call them: no part may cover one.
+    sites: Vec<(String, Point)>,
     dt: f64,
     steps: u64,
 }
@@ -237,6 +247,17 @@ impl SimWorld {
             mu_table: world.table.friction,
             gravity: world.gravity,
             bounds: world.table.bounds,
+            sites: world
+                .cone_sensors
+                .iter()
+                .map(|c| (format!("the site of cone sensor `{}`", c.name), c.site))
+                .chain(
+                    world
+                        .probes
+                        .iter()
+                        .map(|p| (format!("the home of probe `{}`", p.name), p.home)),
+                )
+                .collect(),
             dt,
             steps: 0,
         })
@@ -251,6 +272,24 @@ impl SimWorld {
             return Err(SimError::DuplicatePart(name.into()));
         }
         let placed = def.polygon.transformed(&pose);
+        if let Some((lo, hi)) = self.bounds {
+            let c = pose.apply(&def.polygon.centroid());
+            if !(c.x >= lo.x && c.y >= lo.y && c.x <= hi.x && c.y <= hi.y) {
+                return Err(SimError::OffTable {
+                    part: name.into(),
+                    pose,
+                });
+            }
+        }
+        for (what, at) in &self.sites {
+            if placed.containment(at) != crate::geometry::Containment::Outside {
+                return Err(SimError::Overlap {
+                    part: name.into(),
+                    pose,
+                    other: format!("{what} at ({}, {})", at.x, at.y),
+                });
+            }
+        }
         for f in &self.fences {
             if segment_hits_polygon(&f.from, &f.to, &placed) {
                 return Err(SimError::Overlap {
@@ -516,8 +555,17 @@ impl SimWorld {
     /// Advances one timestep: applies pushes, disturbances and support friction, steps Rapier,
     /// then checks every part for a non-finite state, leaving the table, or passing a fence.
     pub fn step(&mut self) -> Result<(), SimFault> {
+        let t = self.time();
         for p in &mut self.parts {
             let ext = p.push.map_or(Vector::zeros(), |a| a * p.mass) + p.extra_force;
+            // A load whose magnitude overflows makes Rapier's velocity non-finite, which it
+            // then resets to rest without a word; stop the run instead of freezing the part.
+            if !(ext.norm().is_finite() && p.extra_torque.is_finite()) {
+                return Err(SimFault::NonFinite {
+                    part: p.name.clone(),
+                    t,
+                });
+            }
             let b = &mut self.phys.bodies[p.handle];
             b.reset_forces(true);
             b.reset_torques(true);
@@ -528,37 +576,20 @@ impl SimWorld {
         }
         self.phys.step();
         self.steps += 1;
-        self.apply_support_friction();
         let t = self.time();
+        // Checked before support friction too: a speed whose square overflows would be read
+        // by the friction model as "stopped", and the part would silently freeze in place.
+        self.check_finite(t)?;
+        self.apply_support_friction();
+        self.check_finite(t)?;
         for k in 0..self.parts.len() {
-            let h = self.parts[k].handle;
-            let b = &self.phys.bodies[h];
-            let raw = b.rotation().angle();
-            let tr = b.translation();
-            let (lv, av) = (b.linvel(), b.angvel());
+            let raw = self.phys.bodies[self.parts[k].handle].rotation().angle();
             let p = &mut self.parts[k];
-            if !(raw.is_finite()
-                && tr.x.is_finite()
-                && tr.y.is_finite()
-                && lv.is_finite()
-                && av.is_finite())
-            {
-                return Err(SimFault::NonFinite {
-                    part: p.name.clone(),
-                    t,
-                });
-            }
             p.theta += angle_diff(raw, p.raw_angle);
             p.raw_angle = raw;
             let com = self.part_com(k);
-            if let Some((lo, hi)) = self.bounds {
-                if com.x < lo.x || com.y < lo.y || com.x > hi.x || com.y > hi.y {
-                    return Err(SimFault::LeftTable {
-                        part: self.parts[k].name.clone(),
-                        t,
-                    });
-                }
-            }
+            // Fences first: a part driven through a fence and off the table in one step passed
+            // the fence (which lies on the table) before it left.
             for (fi, f) in self.fences.iter().enumerate() {
                 let s = side_of(&f.from, &f.to, &com);
                 let was = self.parts[k].fence_side[fi];
@@ -570,6 +601,34 @@ impl SimWorld {
                     });
                 }
                 self.parts[k].fence_side[fi] = s;
+            }
+            if let Some((lo, hi)) = self.bounds {
+                if com.x < lo.x || com.y < lo.y || com.x > hi.x || com.y > hi.y {
+                    return Err(SimFault::LeftTable {
+                        part: self.parts[k].name.clone(),
+                        t,
+                    });
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// A part whose pose or velocity is NaN or infinite, or whose speed overflows.
+    fn check_finite(&self, t: f64) -> Result<(), SimFault> {
+        for p in &self.parts {
+            let b = &self.phys.bodies[p.handle];
+            let (tr, lv) = (b.translation(), b.linvel());
+            if !(b.rotation().angle().is_finite()
+                && tr.x.is_finite()
+                && tr.y.is_finite()
+                && lv.length().is_finite()
+                && b.angvel().is_finite())
+            {
+                return Err(SimFault::NonFinite {
+                    part: p.name.clone(),
+                    t,
+                });
             }
         }
         Ok(())
