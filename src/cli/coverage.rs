@@ -42,16 +42,21 @@ pub struct CoverageArgs {
     #[command(flatten)]
     part: PartArgs,
     /// Also place a cage of disc robots of this radius (world units) around the part.
-    #[arg(long, value_name = "R", requires = "margin")]
+    #[arg(
+        long,
+        value_name = "R",
+        requires = "margin",
+        allow_hyphen_values = true
+    )]
     cage: Option<f64>,
     /// With --cage: keep every surface gap below φ_cov minus this (world units, > 0).
-    #[arg(long, value_name = "M", requires = "cage")]
+    #[arg(long, value_name = "M", requires = "cage", allow_hyphen_values = true)]
     margin: Option<f64>,
     /// With --cage: the part's pose X,Y,THETA (THETA in radians or with a `deg` suffix).
     #[arg(long, value_name = "X,Y,THETA", allow_hyphen_values = true)]
     pose: Option<PoseArg>,
     /// With --cage: smallest distance between a robot and the part's hull (default R/50).
-    #[arg(long, value_name = "C", requires = "cage")]
+    #[arg(long, value_name = "C", requires = "cage", allow_hyphen_values = true)]
     clearance: Option<f64>,
     /// Write an SVG picture to this file.
     #[arg(long, value_name = "FILE")]

@@ -72,6 +72,13 @@ pub fn run(a: &RunArgs, g: &Globals) -> Result<Outcome, CliError> {
             )));
         }
     }
+    // An unusable log folder is a bad flag, found before any run starts.
+    std::fs::create_dir_all(&a.log_dir).map_err(|e| {
+        CliError::Input(format!(
+            "--log-dir {}: cannot create the folder: {e}",
+            a.log_dir.display()
+        ))
+    })?;
     let opts = RunOptions {
         log_dir: a.log_dir.clone(),
     };

@@ -33,7 +33,8 @@ part. `left` is the counterclockwise-most ray as seen from the apex (the part li
 `right` the clockwise-most one. Two cones with distinct apexes usually fix the pose; the answer
 lists every pose consistent with all cones (at most 6n for two cones, Jia & Erdmann 1994,
 Corollary 1), each with its residual (how far the worst ray misses the placed part) and its
-tolerance box. Exit status 1 means no pose fits the cones (could not decide).";
+tolerance box. Exit status 1 means no pose fits the cones read from --site (could not decide);
+given --cone values that no pose of the part fits are bad input (exit status 2).";
 
 /// Cone views of a part from exterior sites (or given cones), then every pose consistent with
 /// them (sensing by inscription, Jia & Erdmann 1994, §2.2.4, Algorithm 2).
@@ -61,7 +62,7 @@ pub struct SenseConesArgs {
     /// Standard deviation of Gaussian noise on each ray's angle (e.g. 0.1deg). With --site the
     /// rays are perturbed by it; in both modes the poses are then searched with this tolerance
     /// and refined by least squares (Jia & Erdmann 1994, §4).
-    #[arg(long, value_name = "ANGLE")]
+    #[arg(long, value_name = "ANGLE", allow_hyphen_values = true)]
     noise: Option<AngleArg>,
     /// Seed of the noise generator.
     #[arg(long, default_value_t = 1)]
@@ -101,6 +102,11 @@ pub fn run(a: &SenseConesArgs, _g: &Globals) -> Result<Outcome, CliError> {
         ))
     })?;
     let sigma = a.noise.map(|n| n.0).unwrap_or(0.0);
+    if sigma < 0.0 {
+        return Err(CliError::Input(format!(
+            "--noise {sigma} rad: the noise's standard deviation must be ≥ 0"
+        )));
+    }
     let tol = Tolerance::angular(sigma);
     let truth: Option<Pose> = a.pose.map(|p| p.0);
     if let Some(p) = truth {
@@ -150,6 +156,19 @@ pub fn run(a: &SenseConesArgs, _g: &Globals) -> Result<Outcome, CliError> {
     }
     let poses =
         poses_from_cones(&part, &cones, &tol).map_err(|e| CliError::Input(e.to_string()))?;
+    // Measured cones that no pose of the part fits contradict the part: the input is wrong, not
+    // the sensing undecided (the cones from --site always come from a real pose).
+    if poses.is_empty() && a.sites.is_empty() {
+        return Err(CliError::Input(format!(
+            "--cone: no pose of the part is consistent with these {} cones{}",
+            cones.len(),
+            if sigma > 0.0 {
+                " within --noise"
+            } else {
+                " (give --noise if they are measured)"
+            }
+        )));
+    }
     let true_index = truth.and_then(|t| true_pose_index(&poses, &t));
 
     if let Some(path) = &a.svg {

@@ -57,7 +57,12 @@ pub struct SenseProbeArgs {
     #[arg(long)]
     reflections: bool,
     /// Add a bounded uniform error in [−EPS, EPS] to every reading (world units).
-    #[arg(long, value_name = "EPS", default_value_t = 0.0)]
+    #[arg(
+        long,
+        value_name = "EPS",
+        default_value_t = 0.0,
+        allow_hyphen_values = true
+    )]
     noise: f64,
     /// Seed of the noise.
     #[arg(long, default_value_t = 1)]
