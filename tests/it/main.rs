@@ -3,8 +3,10 @@
 mod bad_input;
 mod cli;
 mod determinism;
+mod faults;
 mod identify;
 mod log;
+mod props;
 mod scenarios;
 
 use std::path::{Path, PathBuf};
