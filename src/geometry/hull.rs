@@ -6,7 +6,9 @@ use super::Point;
 /// The convex hull of `points`, counterclockwise, with collinear points removed.
 ///
 /// Returns fewer than three points when the input has fewer than three distinct points or when
-/// all points are collinear (then the two extreme points, or the single point). O(n log n).
+/// all points are collinear (then the two extreme points, or the single point). Points with a
+/// NaN or infinite coordinate, or one beyond ±1e150 (where the orientation test's products
+/// overflow), are ignored: no orientation test can place them. O(n log n).
 ///
 /// ```
 /// use tabletop::geometry::{convex_hull, pt};
@@ -14,7 +16,11 @@ use super::Point;
 /// assert_eq!(h.len(), 4);
 /// ```
 pub fn convex_hull(points: &[Point]) -> Vec<Point> {
-    let mut pts: Vec<Point> = points.to_vec();
+    let mut pts: Vec<Point> = points
+        .iter()
+        .filter(|p| p.x.abs() <= 1e150 && p.y.abs() <= 1e150)
+        .copied()
+        .collect();
     pts.sort_by(|a, b| a.x.total_cmp(&b.x).then(a.y.total_cmp(&b.y)));
     pts.dedup();
     if pts.len() < 3 {

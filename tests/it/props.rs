@@ -163,6 +163,33 @@ fn convex_hull_never_panics_and_keeps_its_input_points() {
     });
 }
 
+/// Found by the property above: with a NaN among the points every orientation test is NaN, no
+/// point was ever popped, and the "hull" listed points twice (6 vertices from 4 points); huge
+/// coordinates overflowed the same test into NaN. The hull now ignores non-finite points and
+/// points beyond ±1e150.
+#[test]
+fn convex_hull_ignores_non_finite_points() {
+    let pts = [
+        Point::new(-1e300, 0.0),
+        Point::new(0.0, 0.0),
+        Point::new(f64::NAN, 0.0),
+        Point::new(0.0, f64::NAN),
+    ];
+    assert_eq!(convex_hull(&pts), vec![pts[1]]);
+    let square = [(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)].map(|(x, y)| Point::new(x, y));
+    let mut with_inf = square.to_vec();
+    with_inf.push(Point::new(f64::INFINITY, 0.5));
+    assert_eq!(convex_hull(&with_inf), convex_hull(&square));
+    assert_eq!(convex_hull(&with_inf).len(), 4);
+    // Coordinates whose products overflow made the orientation NaN the same way.
+    let far = [
+        Point::new(1e-300, 0.0),
+        Point::new(0.0, -1e-300),
+        Point::new(-1e300, 1e300),
+    ];
+    assert!(convex_hull(&far).len() <= 2);
+}
+
 #[test]
 fn triangulation_and_decomposition_never_panic() {
     proptest!(config(6_000), |(p in star_polygon())| {
