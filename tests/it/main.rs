@@ -4,8 +4,10 @@ mod bad_input;
 mod cage;
 mod cli;
 mod determinism;
+mod faults;
 mod identify;
 mod log;
+mod props;
 mod scenarios;
 mod shard;
 
