@@ -2,7 +2,6 @@
 //! produced the readings).
 
 use super::*;
-use crate::geometry::random::{circular_march, hull_of_points_in_disc, hull_of_points_in_square};
 use crate::geometry::{pt, Point, Polygon};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -80,42 +79,69 @@ fn reconstructs_a_square_and_a_triangle() {
     check_one(&tri, Disk::new(pt(0.8, 0.5), 3.0).unwrap(), 1.0).unwrap();
 }
 
-/// Random polygons from the paper's generators; every run must match the truth, stay within the
-/// bound and never probe inside.
+/// One random case of the big test: a family, a size, a disk margin and a start angle.
+fn random_case(rng: &mut ChaCha8Rng, t: usize) -> (Family, Polygon, Disk, f64) {
+    let fam = Family::ALL[t % Family::ALL.len()];
+    let n = match rng.random_range(0..10) {
+        0 => rng.random_range(50..120),
+        1..=3 => rng.random_range(3..6),
+        _ => rng.random_range(6..30),
+    };
+    let poly: Polygon = (*fam.sample(rng, n)).clone();
+    let disk = Disk::around(&poly, rng.random_range(0.05..2.0));
+    let start = rng.random::<f64>() * std::f64::consts::TAU;
+    (fam, poly, disk, start)
+}
+
+/// Algorithm 1 over 10 000 random convex polygons of every family (with the near-degenerate
+/// ones): every run matches the true polygon to 1e-7 of its size, stays within 3.5n + k + 2
+/// probes and never probes inside. Prints the failures by kind.
 ///
-/// Known failing: about a quarter of these runs currently stop with a typed error (an empty
-/// feasible arc, a stall) or, more rarely, exceed the bound or miss a vertex. Run with
-/// `cargo test --lib sensing::probing -- --ignored` (and `PROBE_TRIAL=i PROBE_DEBUG=1` to trace
-/// one trial).
+/// Known failing (docs/probing.md, "Status"): about a third of the runs fail. Run with
+/// `cargo test --release --lib sensing::probing -- --ignored ten_thousand --nocapture`
+/// (`PROBE_TRIALS=n` for fewer, `PROBE_TRIAL=i PROBE_DEBUG=1` to trace one).
 #[test]
 #[ignore = "Algorithm 1 does not yet succeed on every random polygon (see docs/probing.md)"]
-fn random_smoke() {
+fn ten_thousand_random_polygons() {
+    let trials: usize = std::env::var("PROBE_TRIALS")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(10_000);
     let mut rng = ChaCha8Rng::seed_from_u64(1);
-    let mut fails = 0;
-    for t in 0..300 {
-        let n = rng.random_range(3..30);
-        let h = match t % 3 {
-            0 => hull_of_points_in_disc(&mut rng, n, 1.0),
-            1 => hull_of_points_in_square(&mut rng, n, 2.0),
-            _ => circular_march(&mut rng, n.min(20), 1.0),
-        };
-        let poly: Polygon = (*h).clone();
-        let disk = Disk::around(&poly, rng.random_range(0.1..2.0));
-        let start = rng.random::<f64>() * std::f64::consts::TAU;
+    let mut fails = Vec::new();
+    let mut by_family: std::collections::BTreeMap<&str, usize> = Default::default();
+    for t in 0..trials {
+        let (fam, poly, disk, start) = random_case(&mut rng, t);
         if let Ok(v) = std::env::var("PROBE_TRIAL") {
-            if v.parse::<usize>().unwrap() != t {
+            if v.parse::<usize>().ok() != Some(t) {
                 continue;
             }
-            eprintln!("poly {:?} disk {:?}", poly.vertices(), disk);
+            eprintln!("poly {:?}\ndisk {disk:?} start {start}", poly.vertices());
         }
         if let Err(e) = check_one(&poly, disk, start) {
-            fails += 1;
-            if fails < 10 {
-                eprintln!("trial {t} n={} start={start}: {e}", poly.len());
-            }
+            fails.push(format!("trial {t} {} n={}: {e}", fam.name(), poly.len()));
+            *by_family.entry(fam.name()).or_default() += 1;
         }
     }
-    assert_eq!(fails, 0);
+    eprintln!(
+        "failures by family (of {} each): {by_family:?}",
+        trials / Family::ALL.len()
+    );
+    for f in fails.iter().take(20) {
+        eprintln!("{f}");
+    }
+    let mut kinds: std::collections::BTreeMap<String, usize> = Default::default();
+    for f in &fails {
+        let k: String = f.split(": ").skip(1).collect::<Vec<_>>().join(": ");
+        let k: String = k
+            .chars()
+            .filter(|c| !c.is_ascii_digit() && *c != '.' && *c != '-')
+            .take(48)
+            .collect();
+        *kinds.entry(k).or_default() += 1;
+    }
+    eprintln!("{kinds:#?}");
+    assert!(fails.is_empty(), "{} of {trials} runs failed", fails.len());
 }
 
 /// Bounded noise never panics or loops: every run returns, and an answer, when given, explains
