@@ -111,8 +111,7 @@ fn run_experiment(p: &ExperimentParams) -> Result<ExperimentResult, ExperimentEr
         let def = &world.parts[k];
         let mut rng =
             ChaCha8Rng::seed_from_u64(parallel::trial_seed(p.seed, &[k as u64, t as u64]));
-        let d = drop_once(&world, &def.name, accel, &mut rng)
-            .map_err(ExperimentError::Internal)?;
+        let d = drop_once(&world, &def.name, accel, &mut rng).map_err(ExperimentError::Internal)?;
         Ok((d.matched, d.settled))
     })?;
     let mut rows = Vec::new();
