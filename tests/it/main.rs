@@ -5,6 +5,7 @@ mod cage;
 mod cli;
 mod determinism;
 mod faults;
+mod feeder;
 mod identify;
 mod log;
 mod props;
