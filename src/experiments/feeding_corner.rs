@@ -14,11 +14,18 @@ use std::path::Path;
 
 /// This experiment.
 pub fn experiments() -> Vec<ExperimentSpec> {
-    vec![ExperimentSpec {
-        name: "feeding-corner",
-        about: "Rapier drops of each catalogue part into the frictionless fence corner vs the analytic stable poses",
-        run: run_experiment,
-    }]
+    vec![
+        ExperimentSpec {
+            name: "feeding-corner",
+            about: "Rapier drops of each catalogue part into the frictionless fence corner vs the analytic stable poses",
+            run: run_experiment,
+        },
+        ExperimentSpec {
+            name: "feeding-fence-friction",
+            about: "the same drops with fence friction 0, 0.1, 0.3 and 0.6: how many end off the analytic poses, in how many extra resting poses",
+            run: run_friction,
+        },
+    ]
 }
 
 /// How long the tray vibrates before it holds still (s).
@@ -143,6 +150,75 @@ fn run_experiment(p: &ExperimentParams) -> Result<ExperimentResult, ExperimentEr
             "frictionless fences (combine min), table μ = 0.3, tilt push 4000 mm/s², dt = 1/240 s".into(),
             "each drop: 10 s of fading vibration (push ×(1+2f) plus a random shake of 5×push×f, f = (1 − t/10 s)²), then the plain push until settled, then 1 s with the tray level".into(),
             "a drop matches when it rests within 1e-3 rad and 1e-3 of the part size of an analytic pose".into(),
+        ],
+    })
+}
+
+/// Fence friction coefficients of `feeding-fence-friction`.
+const FENCE_FRICTION: [f64; 4] = [0.0, 0.1, 0.3, 0.6];
+
+/// `feeding-fence-friction`: drops as in `feeding-corner` (default 50 per part and
+/// coefficient) with both fences' friction set to μ_f and the combine rule max, so that the
+/// contact coefficient is μ_f whatever the part's own (0 by default). A drop that matches no analytic pose is an
+/// extra resting pose; extra poses closer than 0.01 rad (and 0.01 of the part's size) are counted
+/// once.
+fn run_friction(p: &ExperimentParams) -> Result<ExperimentResult, ExperimentError> {
+    let trials = p.trials.unwrap_or(50);
+    let corner = Path::new("worlds/corner.toml");
+    let base = load_world(corner).map_err(|e| ExperimentError::Input(e.to_string()))?;
+    let worlds: Vec<World> = FENCE_FRICTION
+        .iter()
+        .map(|&mu| {
+            let mut w = base.clone();
+            for f in &mut w.fences {
+                f.friction = mu;
+                f.combine = crate::scenario::Combine::Max;
+            }
+            w
+        })
+        .collect();
+    let (np, nf) = (base.parts.len(), FENCE_FRICTION.len());
+    // Trial j: part k, coefficient m, drop t.
+    let drops: Vec<(Option<usize>, [f64; 3])> = parallel::trials(np * nf * trials, |j| {
+        let (k, m, t) = (j / (nf * trials), (j / trials) % nf, j % trials);
+        let def = &base.parts[k];
+        let mut rng = ChaCha8Rng::seed_from_u64(parallel::trial_seed(
+            p.seed,
+            &[k as u64, m as u64, t as u64],
+        ));
+        let d = drop_once(&worlds[m], &def.name, 4000.0, &mut rng)
+            .map_err(ExperimentError::Internal)?;
+        Ok((d.matched, [d.pose.x, d.pose.y, d.pose.theta]))
+    })?;
+    let mut rows = Vec::new();
+    for (k, def) in base.parts.iter().enumerate() {
+        let size = def.polygon.radius_about_centroid();
+        let mut row = serde_json::Map::new();
+        row.insert("part".into(), json!(def.name));
+        for (m, mu) in FENCE_FRICTION.iter().enumerate() {
+            let start = (k * nf + m) * trials;
+            let mut extra: Vec<Pose> = Vec::new();
+            let mut off = 0;
+            for (matched, q) in &drops[start..start + trials] {
+                if matched.is_some() {
+                    continue;
+                }
+                off += 1;
+                let pose = Pose::new(q[0], q[1], q[2]);
+                if match_pose(&extra, &pose, 0.01, 0.01 * size).is_none() {
+                    extra.push(pose);
+                }
+            }
+            row.insert(format!("off-pose μf={mu}"), json!(off));
+            row.insert(format!("extra poses μf={mu}"), json!(extra.len()));
+        }
+        rows.push(serde_json::Value::Object(row));
+    }
+    Ok(ExperimentResult {
+        rows,
+        notes: vec![
+            format!("{trials} drops per part and fence friction μf, protocol of feeding-corner (vibrated tilt 4000 mm/s², table μ = 0.3)"),
+            "off-pose: drops resting off every analytic pose (1e-3 rad, 1e-3 of the size); extra poses: those drops grouped within 0.01 rad and 0.01 of the size".into(),
         ],
     })
 }

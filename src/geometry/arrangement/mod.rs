@@ -4,7 +4,7 @@
 //!
 //! The construction, in two steps:
 //!
-//! 1. *Split* ([`split`]): every pair of polygon edges whose bounding boxes meet is classified
+//! 1. *Split* (`split`): every pair of polygon edges whose bounding boxes meet is classified
 //!    with exact orientation predicates — proper crossing, an endpoint on the other edge
 //!    (touching vertices, T-junctions, shared and collinear overlapping edges), or disjoint.
 //!    Proper crossings get a floating-point intersection point; endpoints keep their exact input
@@ -12,7 +12,7 @@
 //!    coordinates win), and each edge is routed through every merged vertex within `tol` of it.
 //!    Consecutive vertices along each edge become graph edges; an edge shared by several polygons
 //!    is stored once with all of them.
-//! 2. *Trace* ([`faces`]): half-edges sorted around each vertex by exact angular comparisons,
+//! 2. *Trace* (`faces`): half-edges sorted around each vertex by exact angular comparisons,
 //!    face cycles, the outer boundary of each connected component (found combinatorially at the
 //!    component's leftmost vertex), containing sets by toggling across edges from a seed found
 //!    by exact point-in-polygon tests, and the attachment of each component as a hole of the
