@@ -1,16 +1,6 @@
 //! The command-line contract: exit codes, `--json` documents, complete logs on failure.
 
-use super::{scratch, tabletop};
-use serde_json::Value;
-
-fn json_of(out: &std::process::Output) -> Value {
-    serde_json::from_slice(&out.stdout).unwrap_or_else(|e| {
-        panic!(
-            "stdout is not one JSON document ({e}): {}",
-            String::from_utf8_lossy(&out.stdout)
-        )
-    })
-}
+use super::{inspect_log, json_of, scratch, tabletop};
 
 #[test]
 fn a_failing_expectation_exits_1_and_leaves_a_complete_log() {
@@ -50,22 +40,9 @@ fn a_failing_expectation_exits_1_and_leaves_a_complete_log() {
         .collect();
     assert_eq!(names, vec!["failing_expectation.mcap".to_string()]);
     // `inspect` reads it back with the expectation outcome.
-    let out = tabletop(&["inspect", log.to_str().unwrap(), "--json"]);
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let doc = json_of(&out);
-    let topics: Vec<&str> = doc["topics"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|t| t["name"].as_str().unwrap())
-        .collect();
+    let (_, topics) = inspect_log(&log);
     for t in ["/scene", "/poses", "/tf", "/events", "/expectations"] {
-        assert!(topics.contains(&t), "{t} missing from {topics:?}");
+        assert!(topics.iter().any(|x| x == t), "{t} missing from {topics:?}");
     }
 }
 

@@ -3,20 +3,11 @@
 //! failed "completes without a fault" expectation, exit code 1, and a complete log that
 //! `tabletop inspect --json` decodes. (SIGINT and SIGKILL are in `cli`.)
 
-use super::{scratch, tabletop};
+use super::{inspect_log, json_of, scratch, tabletop};
 use serde_json::Value;
 use tabletop::geometry::{Pose, Vector};
 use tabletop::scenario::load_world;
 use tabletop::sim::{SimFault, SimWorld};
-
-fn json_of(out: &std::process::Output) -> Value {
-    serde_json::from_slice(&out.stdout).unwrap_or_else(|e| {
-        panic!(
-            "stdout is not one JSON document ({e}): {}",
-            String::from_utf8_lossy(&out.stdout)
-        )
-    })
-}
 
 /// Runs a fault fixture; checks exit 1, the report, the log's completeness and its fault event.
 /// Returns the run's JSON report of the scenario.
@@ -51,22 +42,12 @@ fn faulting_run(name: &str, fault_words: &[&str]) -> Value {
         .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
         .collect();
     assert_eq!(names, vec![format!("{name}.mcap")]);
-    let out = tabletop(&["inspect", log.to_str().unwrap(), "--json"]);
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let summary = json_of(&out);
-    let topics: Vec<&str> = summary["topics"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|t| t["name"].as_str().unwrap())
-        .collect();
+    let (summary, topics) = inspect_log(&log);
     for t in ["/scene", "/poses", "/events", "/expectations"] {
-        assert!(topics.contains(&t), "{name}: {t} missing from {topics:?}");
+        assert!(
+            topics.iter().any(|x| x == t),
+            "{name}: {t} missing from {topics:?}"
+        );
     }
     assert_eq!(summary["passed"], false);
     assert!(summary["expectations"]

@@ -29,6 +29,35 @@ pub fn tabletop(args: &[&str]) -> Output {
         .expect("the binary runs")
 }
 
+/// The one JSON document a `--json` command printed on stdout.
+pub fn json_of(out: &Output) -> serde_json::Value {
+    serde_json::from_slice(&out.stdout).unwrap_or_else(|e| {
+        panic!(
+            "stdout is not one JSON document ({e}): {}",
+            String::from_utf8_lossy(&out.stdout)
+        )
+    })
+}
+
+/// `tabletop inspect LOG --json`, which must succeed: its document and the topic names.
+pub fn inspect_log(log: &Path) -> (serde_json::Value, Vec<String>) {
+    let out = tabletop(&["inspect", log.to_str().unwrap(), "--json"]);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let doc = json_of(&out);
+    let topics = doc["topics"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|t| t["name"].as_str().unwrap().to_string())
+        .collect();
+    (doc, topics)
+}
+
 /// A fresh empty folder under the target directory.
 pub fn scratch(name: &str) -> PathBuf {
     let d = root()
