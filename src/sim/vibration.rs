@@ -66,9 +66,9 @@ mod tests {
     fn fades_to_the_plain_tilt() {
         let v = Vibration::new(Vector::new(-3.0, -4.0), 100);
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(1);
-        // At the start the push is tilt × 3 plus a shake of length 25: within [15 − 25, 15 + 25].
+        // At the start the push is tilt × 3 plus a shake of length 5 × |tilt| = 25.
         let p0 = v.push(0, &mut rng);
-        assert!((p0 - v.tilt * 3.0).norm() - 25.0 < 1e-12);
+        assert!(((p0 - v.tilt * 3.0).norm() - 25.0).abs() < 1e-12);
         assert_eq!(v.push(100, &mut rng), v.tilt);
         assert_eq!(v.push(1000, &mut rng), v.tilt);
         // Halfway, f = 1/4.
