@@ -1,10 +1,17 @@
-//! Algorithm 1 (Adler et al.) on a regular 10-gon and a regular 1000-gon (target: O(n), under
-//! 2 ms for 1000 vertices), with and without the a-posteriori check against every reading.
+//! Algorithm 1 (Adler et al.) on regular 10-, 500- and 1000-gons (target: O(n), under
+//! 2 ms for 1000 vertices).
+//!
+//! Three figures per polygon: the run against the exact polygon oracle (whose every reading
+//! costs O(n), so the whole run is O(n²) whatever the algorithm does), the same with the
+//! a-posteriori check against every reading (also O(n) per probe), and the algorithm alone:
+//! the run replayed against its own recorded readings, O(1) per reading.
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use std::hint::black_box;
 use tabletop::geometry::{Point, Polygon};
-use tabletop::sensing::probing::{reconstruct, Disk, PolygonOracle, ProbeOptions};
+use tabletop::sensing::probing::{
+    reconstruct, Disk, PolygonOracle, ProbeOptions, ProbeOracle, RecordingOracle,
+};
 
 fn regular(n: usize) -> Polygon {
     let pts = (0..n)
@@ -16,26 +23,69 @@ fn regular(n: usize) -> Polygon {
     Polygon::new(pts).expect("regular polygon")
 }
 
+/// Returns recorded readings in order (the run is deterministic, so it asks for the same
+/// points again).
+struct Replay {
+    readings: Vec<f64>,
+    next: usize,
+}
+
+impl ProbeOracle for Replay {
+    fn probe(&mut self, _x: Point) -> f64 {
+        let r = self.readings[self.next];
+        self.next += 1;
+        r
+    }
+}
+
 fn bench(c: &mut Criterion) {
-    for n in [10usize, 1000] {
+    for n in [10usize, 500, 1000] {
         let poly = regular(n);
         let disk = Disk::new(Point::new(0.05, -0.02), 1.6).expect("disk");
-        for verify in [false, true] {
-            let opts = ProbeOptions {
-                verify,
-                ..Default::default()
-            };
-            let name = format!(
-                "reconstruct {n}-gon{}",
-                if verify { " + verify" } else { "" }
-            );
-            c.bench_function(&name, |b| {
+        let quiet = ProbeOptions {
+            verify: false,
+            max_probes: 10 * n + 100,
+            ..Default::default()
+        };
+        let checked = ProbeOptions {
+            verify: true,
+            ..quiet
+        };
+        let mut rec = RecordingOracle::new(PolygonOracle::new(poly.clone()));
+        let outcome = reconstruct(&mut rec, disk, &quiet);
+        eprintln!(
+            "{n}-gon: {} probes, {}",
+            rec.count(),
+            match &outcome {
+                Ok(r) => format!("{} vertices (bound {})", r.vertices.len(), r.bound),
+                Err(e) => format!("failed: {e}"),
+            }
+        );
+        let readings: Vec<f64> = rec.records.iter().map(|p| p.reading).collect();
+        c.bench_function(&format!("reconstruct {n}-gon, polygon oracle"), |b| {
+            b.iter(|| {
+                let mut o = PolygonOracle::new(poly.clone());
+                black_box(reconstruct(&mut o, disk, &quiet).map(|r| r.count()).ok())
+            })
+        });
+        c.bench_function(
+            &format!("reconstruct {n}-gon, polygon oracle + verify"),
+            |b| {
                 b.iter(|| {
                     let mut o = PolygonOracle::new(poly.clone());
-                    black_box(reconstruct(&mut o, disk, &opts).map(|r| r.count()).ok())
+                    black_box(reconstruct(&mut o, disk, &checked).map(|r| r.count()).ok())
                 })
-            });
-        }
+            },
+        );
+        c.bench_function(&format!("reconstruct {n}-gon, algorithm alone"), |b| {
+            b.iter(|| {
+                let mut o = Replay {
+                    readings: readings.clone(),
+                    next: 0,
+                };
+                black_box(reconstruct(&mut o, disk, &quiet).map(|r| r.count()).ok())
+            })
+        });
     }
 }
 

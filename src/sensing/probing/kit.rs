@@ -1,8 +1,7 @@
 //! Small circle-and-line primitives for the feasible-region boundary (Adler et al., §II.D–E):
 //! outer common tangents, ray/line/circle intersections, arcs measured counterclockwise.
 
-use crate::geometry::{cross, Point, Vector};
-use std::f64::consts::TAU;
+use crate::geometry::{Point, Vector};
 
 /// `v` turned a quarter counterclockwise.
 #[inline]
@@ -14,12 +13,6 @@ pub(crate) fn rot90(v: Vector) -> Vector {
 #[inline]
 pub(crate) fn rot_cw(v: Vector) -> Vector {
     Vector::new(v.y, -v.x)
-}
-
-/// Angle of a vector in (−π, π].
-#[inline]
-pub(crate) fn ang(v: Vector) -> f64 {
-    v.y.atan2(v.x)
 }
 
 /// Unit vector at angle `a`.
@@ -36,8 +29,6 @@ pub(crate) struct Tangent {
     pub t1: Point,
     /// Tangency point on disk 2.
     pub t2: Point,
-    /// Unit direction, from disk 1 towards disk 2.
-    pub u: Vector,
 }
 
 /// The outer tangent directed from (c1, r1) to (c2, r2) with both disks on its left
@@ -57,91 +48,14 @@ pub(crate) fn outer_tangent(c1: Point, r1: f64, c2: Point, r2: f64, left: bool) 
     let s = ((r2 - r1) / d).clamp(-1.0, 1.0);
     let k = (1.0 - s * s).max(0.0).sqrt();
     // n points from the line towards the disks.
-    let (n, u) = if left {
-        (s * e + k * ep, k * e - s * ep)
-    } else {
-        (s * e - k * ep, k * e + s * ep)
-    };
+    let n = if left { s * e + k * ep } else { s * e - k * ep };
     Some(Tangent {
         t1: c1 - r1 * n,
         t2: c2 - r2 * n,
-        u,
     })
 }
 
-/// Counterclockwise offset of angle `a` from `a0`, in [0, 2π).
-#[inline]
-pub(crate) fn ccw_offset(a0: f64, a: f64) -> f64 {
-    let t = (a - a0).rem_euclid(TAU);
-    if t >= TAU {
-        0.0
-    } else {
-        t
-    }
-}
-
-/// An arc of a circle from angle `a0` counterclockwise through `span` radians.
-#[derive(Clone, Copy, Debug)]
-pub(crate) struct Arc {
-    /// Centre.
-    pub c: Point,
-    /// Radius (> 0).
-    pub r: f64,
-    /// Start angle.
-    pub a0: f64,
-    /// Counterclockwise extent in [0, 2π).
-    pub span: f64,
-}
-
-impl Arc {
-    /// The point at offset `s` from the start.
-    pub fn at(&self, s: f64) -> Point {
-        self.c + self.r * dir(self.a0 + s)
-    }
-
-    /// The offset of point `p` (assumed on the circle) if it lies on the arc within `tol`
-    /// (a length), clamped into [0, span].
-    pub fn offset_of(&self, p: Point, tol: f64) -> Option<f64> {
-        let mut o = ccw_offset(self.a0, ang(p - self.c));
-        let at = tol / self.r;
-        if o > TAU - at {
-            o -= TAU;
-        }
-        if o >= -at && o <= self.span + at {
-            Some(o.clamp(0.0, self.span))
-        } else {
-            None
-        }
-    }
-}
-
-/// Parameters `t` with `o + t·u` on the circle (c, r), `u` a unit vector. A line within `tol` of
-/// tangency gives its foot once.
-pub(crate) fn line_circle(o: Point, u: Vector, c: Point, r: f64, tol: f64) -> Vec<f64> {
-    let w = c - o;
-    let b = u.dot(&w);
-    let h = cross(&u, &w).abs();
-    if h > r + tol {
-        return vec![];
-    }
-    if (h - r).abs() <= tol {
-        return vec![b];
-    }
-    let q = (r * r - h * h).max(0.0).sqrt();
-    vec![b - q, b + q]
-}
-
-/// Intersection of lines o1 + t·u1 and o2 + s·u2: `Some((t, s))`, or `None` when parallel.
-pub(crate) fn line_line(o1: Point, u1: Vector, o2: Point, u2: Vector) -> Option<(f64, f64)> {
-    let det = cross(&u1, &u2);
-    if det.abs() < 1e-14 {
-        return None;
-    }
-    let w = o2 - o1;
-    Some((cross(&w, &u2) / det, cross(&w, &u1) / det))
-}
-
-/// Intersection points of two circles; circles within `tol` of tangency give one point.
+/// The intersection points of two circles; circles within `tol` of tangency meet once.
 pub(crate) fn circle_circle(c1: Point, r1: f64, c2: Point, r2: f64, tol: f64) -> Vec<Point> {
     let dv = c2 - c1;
     let d = dv.norm();
@@ -168,7 +82,7 @@ pub(crate) fn circle_circle(c1: Point, r1: f64, c2: Point, r2: f64, tol: f64) ->
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::geometry::pt;
+    use crate::geometry::{cross, pt};
 
     #[test]
     fn outer_tangent_touches_both_disks_on_the_requested_side() {
@@ -181,10 +95,10 @@ mod tests {
                 let t = outer_tangent(c1, r1, c2, r2, left).unwrap();
                 // Tangency: centres at distance r from the line, on the requested side.
                 let side = if left { 1.0 } else { -1.0 };
-                let d1 = cross(&t.u, &(c1 - t.t1)) * side;
-                let d2 = cross(&t.u, &(c2 - t.t1)) * side;
+                let u = (t.t2 - t.t1).normalize();
+                let d1 = cross(&u, &(c1 - t.t1)) * side;
+                let d2 = cross(&u, &(c2 - t.t1)) * side;
                 assert!((d1 - r1).abs() < 1e-12 && (d2 - r2).abs() < 1e-12);
-                assert!((t.t2 - t.t1).dot(&t.u) > 0.0);
                 assert!(((t.t1 - c1).norm() - r1).abs() < 1e-12);
             }
         }
@@ -198,23 +112,6 @@ mod tests {
             assert!((p.coords.norm() - 1.0).abs() < 1e-12);
             assert!(((p - pt(1.5, 0.2)).norm() - 0.9).abs() < 1e-12);
         }
-        let ts = line_circle(
-            pt(-3.0, 0.5),
-            Vector::new(1.0, 0.0),
-            pt(0.0, 0.0),
-            1.0,
-            1e-12,
-        );
-        assert_eq!(ts.len(), 2);
-        assert!((ts[0] - (3.0 - 0.75f64.sqrt())).abs() < 1e-12);
-        let (t, s) = line_line(
-            pt(0.0, 0.0),
-            Vector::new(1.0, 0.0),
-            pt(2.0, -1.0),
-            Vector::new(0.0, 1.0),
-        )
-        .unwrap();
-        assert!((t - 2.0).abs() < 1e-15 && (s - 1.0).abs() < 1e-15);
         let tangent = circle_circle(pt(0.0, 0.0), 1.0, pt(2.0, 0.0), 1.0, 1e-12);
         assert_eq!(tangent.len(), 1);
         assert!((tangent[0] - pt(1.0, 0.0)).norm() < 1e-12);

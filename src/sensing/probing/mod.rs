@@ -15,7 +15,6 @@ mod kit;
 mod options;
 mod oracle;
 mod reconstruct;
-mod ring;
 
 pub use disk::Disk;
 pub use error::ProbingError;

@@ -4,27 +4,29 @@
 /// positions and readings, §II). Each is a length **relative to the known disk's radius R**
 /// (multiply by R to get world units).
 ///
-/// Decisions (each tested in this module):
-/// - `point`: two known points of P closer than this are one point; a known point closer than
-///   this to a supporting line lies on it (so "a line tangent to three p-disks" becomes: the
-///   line through two known contact points, both within `point` of a supporting line).
-/// - `arc`: a cp-disk's feasible arc on ∂R shorter than this is a single point: its contact is
-///   known (this replaces "three p-disks pass through v" and "a line tangent to three p-disks",
-///   both of which shrink the middle disk's feasible arc to one point).
-/// - `tangent`: a line or circle within this of tangency to a circle touches it once.
+/// Decisions (see `reconstruct.rs` for where each is used):
+/// - `point`: two known points of P closer than this are one point; a corner of ∂R this close
+///   to a known point is that point (probing it again would tell nothing).
+/// - `tangent`: a disk within this of tangency to a line touches it; a known point within this
+///   of a line lies on it. It also sets how far apart the members of a confirmed line must be:
+///   a vertex hidden between members at distances a and b from a middle one, on a run of
+///   length L, can tilt the line unseen by up to `tangent`·L/min(a, b), which is kept below
+///   5e-8 × R.
 /// - `contain`: the condense test C_a ⊂ C_b is `|x_a − x_b| + r_a ≤ r_b + contain`. Kept tiny:
 ///   a false positive would assert a wrong contact point.
-/// - `zero`: a reading ≤ this is 0 (the probe point is on ∂P), and a known point within this
-///   of a circle is on it.
+/// - `zero`: a reading ≤ this is 0 (the probe point is on ∂P: a vertex, rule 2 of §II.F), and
+///   a known point within this of a circle is that disk's contact. It is just above `nudge`:
+///   a probe at a point of ∂P reads about `nudge`, while a point off ∂P by δ that reads
+///   within `zero` would fix a tangent only to √(2δ/r). At the end of a confirmed line
+///   (Phase 2 case b) three times `zero` counts as 0.
 /// - `nudge`: every probe point is pushed this far into the infeasible region R, so a point
 ///   computed on ∂P does not round into P's interior (which would read −1).
+/// - `inconsistent`: the returned polygon must explain every reading to within this.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Tolerances {
-    /// Same point / point on a line.
+    /// Same point.
     pub point: f64,
-    /// Degenerate feasible arc.
-    pub arc: f64,
-    /// Tangency of lines and circles.
+    /// Tangency of a disk to a line, a point on a line.
     pub tangent: f64,
     /// Disk containment for the condense operation.
     pub contain: f64,
@@ -32,22 +34,21 @@ pub struct Tolerances {
     pub zero: f64,
     /// Outward push of probe points.
     pub nudge: f64,
-    /// An empty feasible arc by more than this is a contradiction.
+    /// A reading the result misses by more than this is a contradiction.
     pub inconsistent: f64,
 }
 
 impl Default for Tolerances {
-    /// Tolerances for exact readings (rounding only): `point` 1e-9, `arc` 1e-10, `tangent`
-    /// 1e-10, `contain` 1e-12, `zero` 1e-10, `nudge` 1e-13, `inconsistent` 1e-7 (all × R).
+    /// Tolerances for exact readings (rounding only): `point` 1e-9, `tangent` 2e-11, `contain`
+    /// 1e-12, `zero` 1.2e-11, `nudge` 1e-11, `inconsistent` 1e-9 (all × R).
     fn default() -> Self {
         Tolerances {
             point: 1e-9,
-            arc: 1e-10,
-            tangent: 1e-10,
+            tangent: 2e-11,
             contain: 1e-12,
-            zero: 1e-10,
-            nudge: 1e-13,
-            inconsistent: 1e-7,
+            zero: 1.2e-11,
+            nudge: 1e-11,
+            inconsistent: 1e-9,
         }
     }
 }
@@ -60,10 +61,9 @@ impl Tolerances {
         let e = (eps.abs() / radius).max(0.0);
         Tolerances {
             point: d.point.max(8.0 * e),
-            arc: d.arc.max(4.0 * e),
             tangent: d.tangent.max(4.0 * e),
             contain: d.contain.max(2.0 * e),
-            zero: d.zero.max(2.0 * e),
+            zero: d.zero.max(5.0 * e),
             nudge: d.nudge.max(3.0 * e),
             inconsistent: d.inconsistent.max(100.0 * e),
         }
@@ -72,7 +72,6 @@ impl Tolerances {
     pub(crate) fn scaled(&self, r: f64) -> Tolerances {
         Tolerances {
             point: self.point * r,
-            arc: self.arc * r,
             tangent: self.tangent * r,
             contain: self.contain * r,
             zero: self.zero * r,

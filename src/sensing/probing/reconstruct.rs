@@ -1,10 +1,38 @@
 //! Algorithm 1 of Adler, Panahi, van der Stappen & Goldberg (§III): determine an unknown convex
 //! polygon inside a known disk with at most 3.5n + k + 2 proximity probes.
+//!
+//! The paper walks ∂P clockwise; this module walks it counterclockwise (the mirror image), so
+//! "clockwise" in the paper reads "counterclockwise" here and left and right swap.
+//!
+//! # Representation
+//!
+//! X, the cyclic list of cp-disks (§II.B–C), is a ring of *entries* in counterclockwise order of
+//! their contact points with P. An entry is either a probe disk of positive radius whose contact
+//! is unknown, or a *point*: a known point of ∂P (a zero reading, a condensed disk, a tangent
+//! point on a confirmed line), with the normal cone `[lo, hi]` of the supporting lines known
+//! there (the half-planes H(C*) of the condense operation).
+//!
+//! Angles are outward normals of P in radians. `u(φ)` is the unit normal and `w(φ)` the
+//! direction of travel along a line of normal φ with P on its left; the contact of a disk (c, r)
+//! at normal φ is c − r·u(φ).
+//!
+//! # The boundary of R
+//!
+//! Each entry i owns a *chain*, the part of ∂S(i) that can lie on ∂R (§II.E), traversed with
+//! the feasible region on its left, parametrised by arc length s:
+//! - a disk (or a bare point) arrives on the common tangent with its successor, extended back
+//!   (the ray l′(i), s < 0), follows its nf-arc ζ(i) (0 ≤ s ≤ r·|ζ(i)|) and leaves along the
+//!   common tangent with its predecessor (the ray l(i));
+//! - a point with known supporting lines arrives on the line of normal `lo` and leaves on the
+//!   line of normal `hi` (the boundary of H(C*), §II.E b).
+//!
+//! The corner between entries i and k = next(i) is the first point where chain(i) enters S(k)
+//! (a point of the query set Q, §II.F; in Q* unless it is the crossing of two circles), or, if
+//! chain(i) leaves D first, the arc of ∂D between the two chains (a *gap*, whose exit is in Q).
 
-use super::kit::rot90;
-use super::ring::{Contradiction, Corner, Kind, Ring};
-use super::{Disk, ProbeOptions, ProbeOracle, ProbeRecord, ProbingError};
+use super::{Disk, ProbeOptions, ProbeOracle, ProbeRecord, ProbingError, Tolerances};
 use crate::geometry::{cross, Containment, ConvexPolygon, Point, Vector};
+use std::f64::consts::{PI, TAU};
 
 /// The result of [`reconstruct`].
 #[derive(Clone, Debug)]
@@ -36,7 +64,7 @@ impl Reconstruction {
 pub struct FigureState {
     /// The known disk D.
     pub disk: Option<Disk>,
-    /// Condensed cp-disks: contact point and the unit direction of L(C*) (clockwise).
+    /// Condensed cp-disks: contact point and the unit direction of L(C*).
     pub condensed: Vec<(Point, Vector)>,
     /// Uncondensed cp-disks (centre, radius).
     pub open_disks: Vec<Disk>,
@@ -66,24 +94,28 @@ pub fn acute_angles(vs: &[Point]) -> usize {
 /// Panahi, van der Stappen & Goldberg ("Efficient Proximity Probing Algorithms for Metrology",
 /// §III), within 3.5n + k + 2 probes (Theorem IV.9).
 ///
-/// The run keeps the clockwise ring X of cp-disks (§II.B–C), the corners of the
-/// neighbour-infeasible region R (§II.D–E) as the query set Q and its subset Q* (§II.F), and
+/// The run keeps the ring X of cp-disks (§II.B–C), the corners of the neighbour-infeasible
+/// region R (§II.D–E) as the query set Q and its subset Q* (§II.F), and
 /// - probes one point of ∂D, then, in **Phase 1**, points of Q* (else Q), most recent first,
 ///   until an edge is confirmed;
-/// - in **Phase 2** walks the edges clockwise: with e_{t−1} confirmed it probes ρ(l, R̄), the
-///   last point of the confirmed line in the closure of the feasible region (case b), or, when
-///   that point is on an nf-arc ζ(i), the other end of ζ(i) ∩ ∂R (case c); at a confirmed vertex
-///   it runs *Next Edge* (case a), probing the far end of the last condensed line at the vertex;
-/// - after every probe condenses it with its two neighbours in X, and confirms contacts, vertices
-///   and edges from the local corners (§II.F).
+/// - in **Phase 2** walks the edges (counterclockwise here, the paper's clockwise mirrored): with
+///   e_{t−1} confirmed it probes ρ(l, R̄), the last point of the confirmed line in the closure of
+///   the feasible region (case b), or, when that point is on an nf-arc ζ(i), the other end of
+///   ζ(i) ∩ ∂R (case c); at a confirmed vertex it runs *Next Edge* (case a), probing the far end
+///   of the last condensed line at the vertex; a vertex confirmed by a line and two p-disks, or
+///   by two lines and one p-disk (§II.F), is placed without a probe;
+/// - after every probe condenses it with its two neighbours in X, and confirms contacts,
+///   vertices and edges from the entries next to it (§II.F): a line tangent to three p-disks is
+///   an edge, a disk tangent to a confirmed line touches P there, a point of ∂P with two
+///   supporting lines is a vertex.
 ///
-/// Each probe's choice and update touches O(1) cp-disks, so a run is O(n) after Phase 1; the
+/// Each probe's choice and update touches O(1) entries, so a run is O(n) after Phase 1; the
 /// Phase 1 query stack is amortised O(1).
 ///
 /// Decisions where the paper is exact and we are not: see [`super::Tolerances`]; every probe
 /// point is pushed `nudge` into R so that a vertex computed on ∂P does not read −1. A reading
-/// of −1 (only possible with noise) stops the run with [`ProbingError::ProbeInside`]; an empty
-/// feasible arc with [`ProbingError::Inconsistent`]; the probe budget with
+/// of −1 (only possible with noise) stops the run with [`ProbingError::ProbeInside`]; readings
+/// that contradict each other with [`ProbingError::Inconsistent`]; the probe budget with
 /// [`ProbingError::BudgetExceeded`]. The run never loops: every loop is capped.
 ///
 /// ```
@@ -117,61 +149,350 @@ pub fn reconstruct(
     let mut run = Run {
         oracle,
         probes: Vec::new(),
-        ring: None,
         disk,
         tol: opts.tolerances.scaled(disk.radius),
         budget: opts.max_probes,
+        e: Vec::new(),
+        len: 0,
+        first_run: None,
         stack: Vec::new(),
-        first_edge: None,
-        verify: opts.verify,
+        phase1: 0,
+        debug: std::env::var_os("PROBE_DEBUG").is_some(),
     };
-    run.go(opts.start_angle)
+    let vertices = run.go(opts.start_angle)?;
+    if opts.verify {
+        run.check_against_readings(&vertices)?;
+    }
+    let acute = acute_angles(&vertices);
+    Ok(Reconstruction {
+        bound: probe_bound(vertices.len(), acute),
+        acute,
+        phase1_probes: run.phase1,
+        figure: run.figure(),
+        probes: std::mem::take(&mut run.probes),
+        vertices,
+    })
+}
+
+const NIL: usize = usize::MAX;
+/// Two normals closer than this (radians) are one supporting line.
+const SAME_NORMAL: f64 = 1e-7;
+/// A tangent normal of a condensed disk matches a line's normal within this (radians).
+const TN_MATCH: f64 = 1e-9;
+/// A confirmed line is refitted through its run's extreme members if it turns by at most this.
+const REFIT: f64 = 1e-6;
+/// Edges whose fitted lines turn by less than this (radians) are one edge.
+const MERGE_TURN: f64 = 1e-5;
+/// An edge's line is the chord of its extreme members when they are this far apart (× R).
+const CHORD_MIN: f64 = 1e-6;
+/// At the end of a confirmed line a reading up to this many zero tolerances is the vertex.
+const LINE_END_ZERO: f64 = 3.0;
+/// The largest error (× R) a vertex hidden between the members of a confirmed line may cause.
+const LINE_ERROR: f64 = 5e-8;
+/// ... and at least this many tangency tolerances apart.
+const SEPARATE: f64 = 1000.0;
+
+fn u(a: f64) -> Vector {
+    Vector::new(a.cos(), a.sin())
+}
+
+fn w(a: f64) -> Vector {
+    Vector::new(-a.sin(), a.cos())
+}
+
+fn ang(v: Vector) -> f64 {
+    v.y.atan2(v.x)
+}
+
+/// b − a wrapped to (−π, π].
+fn turn(a: f64, b: f64) -> f64 {
+    let d = (b - a).rem_euclid(TAU);
+    if d > PI {
+        d - TAU
+    } else {
+        d
+    }
+}
+
+/// One element of X.
+#[derive(Clone, Debug)]
+struct Entry {
+    /// Centre (a disk) or the point itself.
+    c: Point,
+    /// Radius; 0 for a point.
+    r: f64,
+    /// For a point: the normal cone [lo, hi] of the supporting lines known there.
+    lines: Option<(f64, f64)>,
+    /// Zero readings at this point (a probe that read 0 here).
+    zero: u32,
+    /// Normals of the tangent lines of the real p-disks condensed into this point.
+    tn: Vec<f64>,
+    /// Confirmed vertex.
+    vertex: bool,
+    /// The link to the next entry lies on a confirmed edge: its line u(n)·x = h.
+    joined: Option<(f64, f64)>,
+    prev: usize,
+    next: usize,
+    alive: bool,
+}
+
+impl Entry {
+    fn disk(c: Point, r: f64) -> Entry {
+        Entry {
+            c,
+            r,
+            lines: None,
+            zero: 0,
+            tn: Vec::new(),
+            vertex: false,
+            joined: None,
+            prev: NIL,
+            next: NIL,
+            alive: true,
+        }
+    }
+
+    fn is_point(&self) -> bool {
+        self.r == 0.0
+    }
+}
+
+/// chain(i): the piece of ∂S(i) that can be on ∂R, by arc length s.
+#[derive(Clone, Copy, Debug)]
+struct Chain {
+    c: Point,
+    r: f64,
+    /// Normal of the arriving line (s ≤ 0) and of the leaving line (s ≥ arclen).
+    nin: f64,
+    nout: f64,
+    /// Start and end of the arc.
+    a: Point,
+    b: Point,
+    arclen: f64,
+    /// A point with one supporting line: S(i) is a half-plane, the whole line is its boundary.
+    full: bool,
+}
+
+impl Chain {
+    fn at(&self, s: f64) -> (Point, f64) {
+        if s <= 0.0 {
+            (self.a + s * w(self.nin), self.nin)
+        } else if s <= self.arclen {
+            let phi = self.nin - s / self.r;
+            (self.c - self.r * u(phi), phi)
+        } else {
+            (self.b + (s - self.arclen) * w(self.nout), self.nout)
+        }
+    }
+
+    fn piece(&self, s: f64) -> Piece {
+        if s < 0.0 || (s == 0.0 && self.arclen == 0.0) {
+            Piece::In
+        } else if s <= self.arclen && self.r > 0.0 {
+            Piece::Arc(self.nin - s / self.r)
+        } else {
+            Piece::Out
+        }
+    }
+
+    /// Every point where the chain meets the line o + t·d, as (s, t).
+    fn cross_line(&self, o: Point, d: Vector, out: &mut Vec<(f64, f64)>) {
+        let line = |p0: Point, dir: Vector| -> Option<(f64, f64)> {
+            let den = cross(&dir, &d);
+            if den.abs() < 1e-14 {
+                return None;
+            }
+            let q = o - p0;
+            Some((cross(&q, &d) / den, cross(&q, &dir) / den))
+        };
+        if let Some((s, t)) = line(self.a, w(self.nin)) {
+            if s <= 0.0 {
+                out.push((s, t));
+            }
+        }
+        if let Some((s, t)) = line(self.b, w(self.nout)) {
+            if s >= 0.0 {
+                out.push((self.arclen + s, t));
+            }
+        }
+        if self.arclen > 0.0 {
+            // |o + t d − c| = r.
+            let m = o - self.c;
+            let bq = m.dot(&d);
+            let disc = bq * bq - (m.norm_squared() - self.r * self.r);
+            if disc >= 0.0 {
+                let sq = disc.sqrt();
+                for t in [-bq - sq, -bq + sq] {
+                    let x = o + t * d;
+                    if let Some(s) = self.arc_param(x) {
+                        out.push((s, t));
+                    }
+                }
+            }
+        }
+    }
+
+    /// Every point where the chain meets the circle (o, rho), as (s, point).
+    fn cross_circle(&self, o: Point, rho: f64, out: &mut Vec<(f64, Point)>) {
+        let mut line = |p0: Point, dir: Vector, lo: f64, hi: f64, base: f64| {
+            let m = p0 - o;
+            let bq = m.dot(&dir);
+            let disc = bq * bq - (m.norm_squared() - rho * rho);
+            if disc >= 0.0 {
+                let sq = disc.sqrt();
+                for t in [-bq - sq, -bq + sq] {
+                    if t >= lo && t <= hi {
+                        out.push((base + t, p0 + t * dir));
+                    }
+                }
+            }
+        };
+        line(self.a, w(self.nin), f64::NEG_INFINITY, 0.0, 0.0);
+        line(self.b, w(self.nout), 0.0, f64::INFINITY, self.arclen);
+        if self.arclen > 0.0 {
+            for x in circle_circle(self.c, self.r, o, rho) {
+                if let Some(s) = self.arc_param(x) {
+                    out.push((s, x));
+                }
+            }
+        }
+    }
+
+    /// The arc parameter of a point of the circle, if it is on the arc.
+    fn arc_param(&self, x: Point) -> Option<f64> {
+        let phi = ang(self.c - x);
+        let s = (self.nin - phi).rem_euclid(TAU) * self.r;
+        let eps = 1e-12 * self.r.max(1.0);
+        if s <= self.arclen + eps {
+            Some(s.min(self.arclen))
+        } else if TAU * self.r - s <= eps {
+            Some(0.0)
+        } else {
+            None
+        }
+    }
+}
+
+/// The intersection points of two circles (none, or two, possibly equal).
+fn circle_circle(c0: Point, r0: f64, c1: Point, r1: f64) -> Vec<Point> {
+    let d = c1 - c0;
+    let l = d.norm();
+    if l == 0.0 || l > r0 + r1 || l < (r0 - r1).abs() {
+        return Vec::new();
+    }
+    let a = (r0 * r0 - r1 * r1 + l * l) / (2.0 * l);
+    let h = (r0 * r0 - a * a).max(0.0).sqrt();
+    let m = c0 + d * (a / l);
+    let perp = Vector::new(-d.y, d.x) / l;
+    vec![m - perp * h, m + perp * h]
+}
+
+/// Where a chain is at a corner.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Piece {
+    In,
+    /// On the arc, at this normal.
+    Arc(f64),
+    Out,
+}
+
+/// The corner of ∂R between chain(i) and chain(next(i)).
+#[derive(Clone, Copy, Debug)]
+enum Corner {
+    /// chain(i) enters S(k) at x (arc length si on chain(i), sk on chain(k)).
+    Meet {
+        x: Point,
+        on_i: Piece,
+        on_k: Piece,
+        sk: f64,
+        ni: f64,
+        nk: f64,
+    },
+    /// chain(i) leaves D at `exit` before it enters S(k); chain(k) enters D at `entry`.
+    Gap { exit: Point, ni: f64, sk: f64 },
+}
+
+impl Corner {
+    fn sk(&self) -> f64 {
+        match *self {
+            Corner::Meet { sk, .. } | Corner::Gap { sk, .. } => sk,
+        }
+    }
 }
 
 struct Run<'o> {
     oracle: &'o mut dyn ProbeOracle,
     probes: Vec<ProbeRecord>,
-    ring: Option<Ring>,
     disk: Disk,
-    tol: super::Tolerances,
+    /// Tolerances in world units.
+    tol: Tolerances,
     budget: usize,
-    /// Phase 1 query stack: nodes whose corner changed, most recent last.
+    e: Vec<Entry>,
+    len: usize,
+    /// An entry of the first confirmed edge.
+    first_run: Option<usize>,
+    /// Phase 1 query stack: entries whose corner changed, most recent last.
     stack: Vec<usize>,
-    first_edge: Option<(usize, usize)>,
-    verify: bool,
+    phase1: usize,
+    debug: bool,
 }
 
-/// Where a probe's disk goes in X.
-#[derive(Clone, Copy)]
-struct Placement {
-    after: usize,
-    at_q: bool,
-}
-
-impl<'o> Run<'o> {
-    fn ring(&mut self) -> &mut Ring {
-        self.ring
-            .as_mut()
-            .expect("ring exists after the first probe")
-    }
-
-    fn contradiction(&self, c: Contradiction) -> ProbingError {
+impl Run<'_> {
+    fn bad(&self, what: impl Into<String>) -> ProbingError {
         ProbingError::Inconsistent {
             probes: self.probes.len(),
-            what: c.0,
+            what: what.into(),
         }
     }
 
-    /// Probes `x` (pushed `nudge` along `nrm`) and returns the reading.
-    fn read(&mut self, x: Point, nrm: Vector) -> Result<(Point, f64), ProbingError> {
+    fn next(&self, i: usize) -> usize {
+        self.e[i].next
+    }
+
+    fn prev(&self, i: usize) -> usize {
+        self.e[i].prev
+    }
+
+    fn link_after(&mut self, after: usize, mut en: Entry) -> usize {
+        let id = self.e.len();
+        if after == NIL {
+            en.prev = id;
+            en.next = id;
+        } else {
+            let nx = self.e[after].next;
+            en.prev = after;
+            en.next = nx;
+            self.e[after].next = id;
+            self.e[nx].prev = id;
+        }
+        self.e.push(en);
+        self.len += 1;
+        id
+    }
+
+    fn unlink(&mut self, i: usize) {
+        let (p, n) = (self.e[i].prev, self.e[i].next);
+        self.e[p].next = n;
+        self.e[n].prev = p;
+        self.e[i].alive = false;
+        self.len -= 1;
+    }
+
+    /// Probes x pushed `nudge` along `nrm` and returns the reading (0 within `zero`).
+    fn read(&mut self, x: Point, nrm: Vector) -> Result<f64, ProbingError> {
         if self.probes.len() >= self.budget {
             return Err(ProbingError::BudgetExceeded {
                 budget: self.budget,
             });
         }
-        let x = x + self.tol.nudge * nrm;
         let index = self.probes.len();
         let f = self.oracle.probe(x);
+        if self.debug {
+            eprintln!(
+                "probe {index} at ({:.12}, {:.12}) nrm {nrm:?} -> {f:e}",
+                x.x, x.y
+            );
+        }
         self.probes.push(ProbeRecord {
             index,
             point: x,
@@ -187,50 +508,910 @@ impl<'o> Run<'o> {
                 reading: f,
             });
         }
-        Ok((x, if f <= self.tol.zero { 0.0 } else { f }))
+        Ok(f)
     }
 
-    fn go(&mut self, start_angle: f64) -> Result<Reconstruction, ProbingError> {
+    /// Probes the corner x (pushed into R along `nrm`), links the result after `after` and
+    /// settles the ring. A zero reading is the corner itself, a confirmed vertex (§II.F).
+    fn probe_at(&mut self, x: Point, nrm: Vector, after: usize) -> Result<usize, ProbingError> {
+        self.probe_at_zero(x, nrm, after, self.tol.zero)
+    }
+
+    /// [`Self::probe_at`] with a given threshold for a zero reading.
+    fn probe_at_zero(
+        &mut self,
+        x: Point,
+        nrm: Vector,
+        after: usize,
+        zero: f64,
+    ) -> Result<usize, ProbingError> {
+        let n = nrm.norm();
+        let nrm = if n > 0.0 { nrm / n } else { nrm };
+        let xp = x + self.tol.nudge * nrm;
+        let f = self.read(xp, nrm)?;
+        let en = if f <= zero {
+            let mut en = Entry::disk(x, 0.0);
+            en.zero = 1;
+            en.vertex = true;
+            en
+        } else {
+            Entry::disk(xp, f)
+        };
+        let id = self.link_after(after, en);
+        self.settle(id)?;
+        Ok(id)
+    }
+
+    fn go(&mut self, start: f64) -> Result<Vec<Point>, ProbingError> {
         let d = self.disk;
-        let x0 = d.center + d.radius * super::kit::dir(start_angle);
-        let (x0, r0) = self.read(x0, Vector::zeros())?;
-        if r0 <= 0.0 {
+        let x0 = d.center + d.radius * u(start);
+        let f0 = self.read(x0, Vector::zeros())?;
+        if f0 <= self.tol.zero {
             return Err(ProbingError::NotInsideDisk {
                 point: x0,
-                reading: r0,
+                reading: f0,
             });
         }
-        self.ring = Some(Ring::new(d, self.tol, Kind::Disk { c: x0, r: r0 }));
-        // Phase 1.
-        let mut guard = 0usize;
-        while self.first_edge.is_none() {
+        let e0 = self.link_after(NIL, Entry::disk(x0, f0));
+        let x1 = *circle_circle(x0, f0, d.center, d.radius)
+            .first()
+            .ok_or_else(|| self.bad("the first probe disk does not meet ∂D"))?;
+        let nrm = (x1 - d.center) / d.radius + (x0 - x1) / f0;
+        self.probe_at(x1, nrm, e0)?;
+        self.stack = vec![e0, self.e[e0].next];
+        self.phase1()?;
+        self.phase1 = self.probes.len();
+        self.phase2()
+    }
+
+    // ---------------------------------------------------------------- geometry of ∂R
+
+    fn tnorm(&self, j: usize, k: usize) -> Result<f64, ProbingError> {
+        let (a, b) = (&self.e[j], &self.e[k]);
+        let d = b.c - a.c;
+        let l = d.norm();
+        if l <= 1e-15 * self.disk.radius {
+            return Err(self.bad("two probe disks share a centre"));
+        }
+        let s = (b.r - a.r) / l;
+        if s.abs() > 1.0 + 1e-9 {
+            return Err(self.bad("a probe disk holds another without touching it"));
+        }
+        Ok(ang(d) - s.clamp(-1.0, 1.0).acos())
+    }
+
+    fn chain(&self, i: usize) -> Result<Chain, ProbingError> {
+        let en = &self.e[i];
+        if let Some((lo, hi)) = en.lines {
+            return Ok(Chain {
+                c: en.c,
+                r: 0.0,
+                nin: lo,
+                nout: hi,
+                a: en.c,
+                b: en.c,
+                arclen: 0.0,
+                full: turn(lo, hi).abs() <= 1e-12,
+            });
+        }
+        let nin = self.tnorm(i, en.next)?;
+        let nout = self.tnorm(en.prev, i)?;
+        let mut span = (nin - nout).rem_euclid(TAU);
+        if span > TAU - 1e-6 {
+            span -= TAU;
+        }
+        Ok(Chain {
+            c: en.c,
+            r: en.r,
+            nin,
+            nout,
+            a: en.c - en.r * u(nin),
+            b: en.c - en.r * u(nout),
+            arclen: en.r * span.max(0.0),
+            full: false,
+        })
+    }
+
+    /// The first point at or after `smin` where chain `ch` enters S(k) (chain `ck`):
+    /// (s, point, piece of k, arc length on chain k).
+    fn enter_s(&self, ch: &Chain, ck: &Chain, smin: f64) -> Option<(f64, Point, Piece, f64)> {
+        let eps = 1e-9 * self.disk.radius;
+        let mut best: Option<(f64, Point, Piece, f64)> = None;
+        let mut take = |s: f64, x: Point, p: Piece, sk: f64| {
+            if s >= smin - eps && best.is_none_or(|b| s < b.0) {
+                best = Some((s, x, p, sk));
+            }
+        };
+        let mut hits = Vec::new();
+        // k's arriving line (t ≤ 0) and leaving line (t ≥ 0; the whole line if full).
+        for (o, n, arriving) in [(ck.a, ck.nin, true), (ck.b, ck.nout, false)] {
+            let d = w(n);
+            hits.clear();
+            ch.cross_line(o, d, &mut hits);
+            for &(s, t) in &hits {
+                let ok = ck.full || if arriving { t <= eps } else { t >= -eps };
+                let (_, ni) = ch.at(s);
+                if ok && cross(&d, &w(ni)) < -1e-12 {
+                    let (p, sk) = if arriving {
+                        (Piece::In, t.min(0.0))
+                    } else {
+                        (Piece::Out, ck.arclen + t.max(0.0))
+                    };
+                    take(s, ch.at(s).0, p, sk);
+                }
+            }
+            if ck.full {
+                break;
+            }
+        }
+        if ck.r > 0.0 {
+            let mut ch_hits = Vec::new();
+            ch.cross_circle(ck.c, ck.r, &mut ch_hits);
+            for &(s, x) in &ch_hits {
+                let (_, ni) = ch.at(s);
+                if w(ni).dot(&(x - ck.c)) < 0.0 {
+                    let phi = ang(ck.c - x);
+                    let sa = ((ck.nin - phi).rem_euclid(TAU) * ck.r).min(ck.arclen);
+                    take(s, x, Piece::Arc(phi), sa);
+                }
+            }
+        }
+        best
+    }
+
+    /// The first point at or after `smin` where the chain crosses ∂D outward (`out`) or inward.
+    fn cross_d(&self, ch: &Chain, smin: f64, out: bool) -> Option<(f64, Point)> {
+        let mut hits = Vec::new();
+        ch.cross_circle(self.disk.center, self.disk.radius, &mut hits);
+        let eps = 1e-9 * self.disk.radius;
+        hits.into_iter()
+            .filter(|&(s, x)| {
+                let (_, n) = ch.at(s);
+                let radial = w(n).dot(&(x - self.disk.center));
+                s >= smin - eps && if out { radial > 0.0 } else { radial < 0.0 }
+            })
+            .min_by(|a, b| a.0.total_cmp(&b.0))
+    }
+
+    fn corner_from(&self, i: usize, smin: f64) -> Result<Corner, ProbingError> {
+        let k = self.next(i);
+        let ci = self.chain(i)?;
+        let ck = self.chain(k)?;
+        let meet = self.enter_s(&ci, &ck, smin);
+        let exit = self.cross_d(&ci, smin, true);
+        match (meet, exit) {
+            (Some(m), e) if e.is_none_or(|e| m.0 <= e.0) => {
+                let (_, ni) = ci.at(m.0);
+                let nk = match m.2 {
+                    Piece::Arc(phi) => phi,
+                    Piece::In => ck.nin,
+                    Piece::Out => ck.nout,
+                };
+                Ok(Corner::Meet {
+                    x: m.1,
+                    on_i: ci.piece(m.0),
+                    on_k: m.2,
+                    sk: m.3,
+                    ni,
+                    nk,
+                })
+            }
+            (_, Some((s, x))) => {
+                let (sk, _) = self
+                    .cross_d(&ck, f64::NEG_INFINITY, false)
+                    .ok_or_else(|| self.bad("a chain never enters D"))?;
+                Ok(Corner::Gap {
+                    exit: x,
+                    ni: ci.at(s).1,
+                    sk,
+                })
+            }
+            _ => Err(self.bad("a chain ends neither in R nor outside D")),
+        }
+    }
+
+    /// Where chain(i) starts on ∂R: where chain(prev(i)) enters S(i).
+    fn start_on(&self, i: usize, depth: u32) -> Result<f64, ProbingError> {
+        let p = self.prev(i);
+        let smin = if depth == 0 {
+            let cp = self.chain(p)?;
+            self.cross_d(&cp, f64::NEG_INFINITY, false)
+                .map(|h| h.0)
+                .ok_or_else(|| self.bad("a chain never enters D"))?
+        } else {
+            self.start_on(p, depth - 1)?
+        };
+        Ok(self.corner_from(p, smin)?.sk())
+    }
+
+    fn corner(&self, i: usize) -> Result<Corner, ProbingError> {
+        let s = self.start_on(i, 1)?;
+        self.corner_from(i, s)
+    }
+
+    /// The probe point of a corner and the direction into R to push it.
+    fn corner_probe(&self, c: &Corner) -> (Point, Vector) {
+        match *c {
+            Corner::Meet { x, ni, nk, .. } => {
+                let v = u(ni) + u(nk);
+                (x, if v.norm() > 1e-9 { v } else { u(ni) })
+            }
+            Corner::Gap { exit, ni, .. } => {
+                (exit, u(ni) + (exit - self.disk.center) / self.disk.radius)
+            }
+        }
+    }
+
+    // ---------------------------------------------------------------- condense and confirm
+
+    /// Adds a supporting line (normal ν) at a point: the cone widens to hold it, and two
+    /// distinct supporting lines make the point a vertex.
+    fn add_normal(&mut self, i: usize, nu: f64) {
+        let en = &mut self.e[i];
+        let (lo, hi) = match en.lines {
+            None => (nu, nu),
+            Some((lo, hi)) => {
+                let width = turn(lo, hi).max(0.0);
+                let d = turn(lo, nu);
+                if d < 0.0 {
+                    (nu, hi)
+                } else if d > width {
+                    (lo, nu)
+                } else {
+                    (lo, hi)
+                }
+            }
+        };
+        en.lines = Some((lo, hi));
+        if turn(lo, hi) > SAME_NORMAL {
+            en.vertex = true;
+        }
+    }
+
+    /// Makes disk i the point of it touching the line of normal ν.
+    fn make_tangent_point(&mut self, i: usize, nu: f64) {
+        let en = &mut self.e[i];
+        if en.r > 0.0 {
+            en.c -= en.r * u(nu);
+            en.r = 0.0;
+            en.tn.push(nu);
+        }
+    }
+
+    /// The condense operation (§II.B) on j and k = next(j), and its point analogues. Returns
+    /// the entries to revisit if anything changed.
+    fn condense_pair(&mut self, j: usize, k: usize) -> Result<Option<Vec<usize>>, ProbingError> {
+        if j == k {
+            return Ok(None);
+        }
+        let (a, b) = (self.e[j].clone(), self.e[k].clone());
+        let tol = self.tol;
+        match (a.is_point(), b.is_point()) {
+            (true, true) => {
+                if (a.c - b.c).norm() > tol.point {
+                    return Ok(None);
+                }
+                // One point of ∂P: j keeps the union of what both knew.
+                self.e[j].zero += b.zero;
+                self.e[j].tn.extend(b.tn.iter().copied());
+                self.e[j].vertex |= b.vertex;
+                if let Some((lo, hi)) = b.lines {
+                    self.add_normal(j, lo);
+                    self.add_normal(j, hi);
+                }
+                // The link j → k vanishes; k's link to its successor is now j's.
+                self.e[j].joined = b.joined;
+                self.unlink(k);
+                Ok(Some(vec![j, self.prev(j), self.next(j)]))
+            }
+            (true, false) | (false, true) => {
+                let (p, d) = if a.is_point() { (j, k) } else { (k, j) };
+                let (pc, dc, dr) = (self.e[p].c, self.e[d].c, self.e[d].r);
+                let delta = (pc - dc).norm() - dr;
+                if delta < -tol.zero {
+                    return Err(self.bad(format!(
+                        "a known point of the polygon is {:e} inside a probe disk",
+                        -delta
+                    )));
+                }
+                if delta > tol.zero {
+                    return Ok(None);
+                }
+                let nu = ang(dc - pc);
+                self.add_normal(p, nu);
+                // The disk's tangent at p is a supporting line. Its direction is known only to
+                // within √(2·zero/r); `vertices` refits every edge through its extreme members.
+                self.e[p].tn.push(nu);
+                self.unlink(d);
+                Ok(Some(vec![p, self.prev(p), self.next(p)]))
+            }
+            (false, false) => {
+                let l = (a.c - b.c).norm();
+                let (small, big) = if a.r <= b.r { (j, k) } else { (k, j) };
+                let (sc, sr, bc, br) = (
+                    self.e[small].c,
+                    self.e[small].r,
+                    self.e[big].c,
+                    self.e[big].r,
+                );
+                if l + sr > br + tol.contain {
+                    return Ok(None);
+                }
+                if l + sr < br - tol.zero || l <= 1e-15 * self.disk.radius {
+                    if l <= tol.point && (br - sr).abs() <= tol.zero {
+                        // The same disk twice.
+                        self.unlink(small);
+                        return Ok(Some(vec![big, self.prev(big), self.next(big)]));
+                    }
+                    return Err(self.bad("a probe disk lies inside another without touching it"));
+                }
+                // C_small ⊂ C_big: both touch P where they touch each other (§II.B).
+                let p = bc + (sc - bc) * (br / l);
+                let nu = ang(bc - p);
+                let en = &mut self.e[small];
+                en.c = p;
+                en.r = 0.0;
+                en.tn = vec![nu, nu];
+                en.lines = None;
+                self.add_normal(small, nu);
+                self.unlink(big);
+                Ok(Some(vec![small, self.prev(small), self.next(small)]))
+            }
+        }
+    }
+
+    /// Whether the run of entries touching the line of normal ν proves it an edge (§II.F, "a
+    /// line tangent to three p-disks"): some member's contact is forced onto the line and the
+    /// line is a supporting line there, and a second contact lies on it. Forced are
+    /// - a disk with members on both sides of it along the line: its feasible arc is its tangent
+    ///   point alone (the paper's three p-disks);
+    /// - a known point of ∂P between two known points: a boundary point inside a segment of a
+    ///   convex set has the segment on its supporting line (a zero-disk between two disks
+    ///   forces nothing: the disks may touch P off the line);
+    /// - a point where a condensed disk's tangent line is this line.
+    ///
+    /// With tolerances the tests are taken at a distance: the members on either side must be
+    /// at least `SPREAD` of the run's length (and `SEPARATE` × R) away, so that a vertex hidden
+    /// between members cannot tilt the line by more than the tangency tolerance over SPREAD.
+    fn determines_line(&self, run: &std::collections::VecDeque<usize>, nu: f64) -> bool {
+        let d = w(nu);
+        let ts: Vec<f64> = run
+            .iter()
+            .map(|&m| d.dot(&self.touch(m, nu).coords))
+            .collect();
+        let span = ts[ts.len() - 1] - ts[0];
+        let sep = SEPARATE * self.tol.tangent;
+        // A vertex hidden between members at distances a and b from a middle one, over a run
+        // of length L, tilts the line unseen by up to tangent·L/min(a, b): keep that below
+        // LINE_ERROR × R.
+        let spread = self.tol.tangent / (LINE_ERROR * self.disk.radius);
+        let gap = (spread * span).max(sep);
+        run.iter().enumerate().any(|(idx, &m)| {
+            let tm = ts[idx];
+            let en = &self.e[m];
+            if !en.is_point() {
+                ts[..idx].iter().any(|&t| tm - t >= gap)
+                    && ts[idx + 1..].iter().any(|&t| t - tm >= gap)
+            } else if (0..idx).any(|b| self.e[run[b]].is_point() && tm - ts[b] >= gap)
+                && (idx + 1..run.len()).any(|a| self.e[run[a]].is_point() && ts[a] - tm >= gap)
+            {
+                // A known point inside a segment of known points: the segment is in ∂P.
+                true
+            } else if en.tn.iter().any(|&t| turn(t, nu).abs() <= TN_MATCH) {
+                ts.iter().any(|&t| (t - tm).abs() >= sep)
+            } else {
+                false
+            }
+        })
+    }
+
+    /// Whether entry i touches the line u(ν)·x = h (a disk tangent to it, a point on it).
+    fn on_line(&self, i: usize, nu: f64, h: f64) -> bool {
+        let en = &self.e[i];
+        let off = u(nu).dot(&en.c.coords) - en.r - h;
+        off.abs() <= self.tol.tangent
+    }
+
+    /// Where entry i touches the line of normal ν.
+    fn touch(&self, i: usize, nu: f64) -> Point {
+        let en = &self.e[i];
+        en.c - en.r * u(nu)
+    }
+
+    /// Joins k onto the confirmed line through j (u(ν)·x = h): a disk tangent to a confirmed
+    /// line touches P there.
+    fn join(&mut self, j: usize, k: usize, nu: f64, h: f64) {
+        // A line confirmed again next to itself is the same edge: keep the first fit.
+        let (nu, h) = match self.e[self.prev(j)].joined {
+            Some((n0, h0)) if turn(n0, nu).abs() <= SAME_NORMAL => (n0, h0),
+            _ => (nu, h),
+        };
+        self.make_tangent_point(j, nu);
+        self.make_tangent_point(k, nu);
+        self.add_normal(j, nu);
+        self.add_normal(k, nu);
+        self.e[j].joined = Some((nu, h));
+    }
+
+    /// Confirms edges around entry i; returns the entries to revisit.
+    fn confirm_edges(&mut self, i: usize) -> Result<Vec<usize>, ProbingError> {
+        let mut changed = Vec::new();
+        let p = self.prev(i);
+        let pp = self.prev(p);
+        let n = self.next(i);
+        for j in [pp, p, i, n] {
+            if !self.e[j].alive {
+                continue;
+            }
+            let k = self.next(j);
+            if j == k || self.e[j].joined.is_some() {
+                continue;
+            }
+            if let Some(v) = self.extend_line(j, k) {
+                changed.extend(v);
+                continue;
+            }
+            if let Some(v) = self.try_confirm(j, k)? {
+                changed.extend(v);
+            }
+        }
+        Ok(changed)
+    }
+
+    /// A disk or point tangent to the confirmed line of its neighbour, ahead of it, is on it.
+    fn extend_line(&mut self, j: usize, k: usize) -> Option<Vec<usize>> {
+        let slack = 1e-7 * self.disk.radius;
+        let pj = self.prev(j);
+        if let Some((nu, h)) = self.e[pj].joined {
+            if pj != k
+                && self.on_line(k, nu, h)
+                && w(nu).dot(&(self.touch(k, nu) - self.e[j].c)) > -slack
+            {
+                self.join(j, k, nu, h);
+                return Some(vec![j, k, self.next(k)]);
+            }
+        }
+        if let Some((nu, h)) = self.e[k].joined {
+            let nk = self.next(k);
+            if nk != j
+                && self.on_line(j, nu, h)
+                && w(nu).dot(&(self.e[k].c - self.touch(j, nu))) > -slack
+            {
+                self.join(j, k, nu, h);
+                return Some(vec![self.prev(j), j, k]);
+            }
+        }
+        None
+    }
+
+    /// A line tangent to three p-disks is an edge (§II.F). Candidates through the pair (j, k):
+    /// their common tangent and the known supporting lines of either.
+    fn try_confirm(&mut self, j: usize, k: usize) -> Result<Option<Vec<usize>>, ProbingError> {
+        let mut cands = Vec::new();
+        if let Ok(nu) = self.tnorm(j, k) {
+            let en = &self.e[j];
+            cands.push((nu, u(nu).dot(&en.c.coords) - en.r));
+        }
+        if let Some((_, hi)) = self.e[j].lines {
+            cands.push((hi, u(hi).dot(&self.e[j].c.coords)));
+        }
+        if let Some((lo, _)) = self.e[k].lines {
+            cands.push((lo, u(lo).dot(&self.e[k].c.coords)));
+        }
+        let slack = 1e-7 * self.disk.radius;
+        for (nu, h) in cands {
+            if !(self.on_line(j, nu, h) && self.on_line(k, nu, h)) {
+                continue;
+            }
+            if w(nu).dot(&(self.touch(k, nu) - self.touch(j, nu))) < -slack {
+                continue;
+            }
+            // The run of consecutive entries on the line, each ahead of the one before.
+            let mut run = std::collections::VecDeque::from([j, k]);
+            loop {
+                let f = run[0];
+                let b = self.prev(f);
+                if run.contains(&b)
+                    || self.e[b].joined.is_some()
+                    || !self.on_line(b, nu, h)
+                    || w(nu).dot(&(self.touch(f, nu) - self.touch(b, nu))) < -slack
+                {
+                    break;
+                }
+                run.push_front(b);
+            }
+            loop {
+                let l = run[run.len() - 1];
+                let a = self.next(l);
+                if run.contains(&a)
+                    || self.e[l].joined.is_some()
+                    || !self.on_line(a, nu, h)
+                    || w(nu).dot(&(self.touch(a, nu) - self.touch(l, nu))) < -slack
+                {
+                    break;
+                }
+                run.push_back(a);
+            }
+            if !self.determines_line(&run, nu) {
+                continue;
+            }
+            let count = run.len();
+            // Refit through the extreme members, where the line is best determined.
+            let (f, l) = (run[0], run[run.len() - 1]);
+            let (mut nu, mut h) = (nu, h);
+            if let Ok(nu2) = self.tnorm(f, l) {
+                if turn(nu, nu2).abs() <= REFIT {
+                    let en = &self.e[f];
+                    nu = nu2;
+                    h = u(nu2).dot(&en.c.coords) - en.r;
+                }
+            }
+            if self.debug {
+                eprintln!(
+                    "confirm line ν={nu:.12} h={h:.12} over {} entries ({count} members)",
+                    run.len()
+                );
+                for &m in &run {
+                    let en = &self.e[m];
+                    eprintln!(
+                        "   #{m} c=({:.12},{:.12}) r={:e} lines={:?} zero={} tn={:?} joined={:?}",
+                        en.c.x, en.c.y, en.r, en.lines, en.zero, en.tn, en.joined
+                    );
+                }
+            }
+            for idx in 0..run.len() - 1 {
+                self.join(run[idx], run[idx + 1], nu, h);
+            }
+            if self.first_run.is_none() {
+                self.first_run = Some(run[0]);
+            }
+            let mut v: Vec<usize> = run.iter().copied().collect();
+            v.push(self.prev(f));
+            v.push(self.next(l));
+            return Ok(Some(v));
+        }
+        Ok(None)
+    }
+
+    fn settle(&mut self, id: usize) -> Result<(), ProbingError> {
+        let mut work = vec![id];
+        let mut guard = 0;
+        while let Some(i) = work.pop() {
+            guard += 1;
+            if guard > 200 {
+                return Err(self.bad("settling the ring did not end"));
+            }
+            if !self.e[i].alive {
+                continue;
+            }
+            let p = self.prev(i);
+            if self.first_run.is_none() {
+                self.stack.push(p);
+                self.stack.push(i);
+            }
+            let n = self.next(i);
+            let mut did = None;
+            for (a, b) in [(p, i), (i, n)] {
+                if let Some(v) = self.condense_pair(a, b)? {
+                    did = Some(v);
+                    break;
+                }
+            }
+            if let Some(v) = did {
+                work.extend(v);
+                continue;
+            }
+            let v = self.confirm_edges(i)?;
+            work.extend(v);
+        }
+        Ok(())
+    }
+
+    // ---------------------------------------------------------------- the two phases
+
+    fn is_q_star(c: &Corner) -> bool {
+        !matches!(
+            c,
+            Corner::Meet {
+                on_i: Piece::Arc(_),
+                on_k: Piece::Arc(_),
+                ..
+            }
+        )
+    }
+
+    fn phase1(&mut self) -> Result<(), ProbingError> {
+        let mut guard = 0;
+        while self.first_run.is_none() {
             guard += 1;
             if guard > self.budget + 10 {
                 return Err(ProbingError::BudgetExceeded {
                     budget: self.budget,
                 });
             }
-            let (x, nrm, place) = self.phase1_choice()?;
-            self.probe_and_insert(x, nrm, place)?;
+            // Q* before Q (§III.A step 1), the most recently changed corners first.
+            let rank = |c: &Corner| if Self::is_q_star(c) { 0 } else { 2 };
+            self.stack.retain(|&i| self.e[i].alive);
+            self.stack.dedup();
+            let mut order: Vec<usize> = self.stack.iter().rev().copied().collect();
+            let start = self.e.iter().position(|e| e.alive).unwrap_or(0);
+            let mut i = start;
+            for _ in 0..self.len {
+                order.push(i);
+                i = self.next(i);
+            }
+            let mut pick: Option<(usize, Corner, u8)> = None;
+            for &i in &order {
+                let c = self.corner(i)?;
+                let r = rank(&c);
+                if pick.as_ref().is_none_or(|p| r < p.2) {
+                    pick = Some((i, c, r));
+                    if r == 0 {
+                        break;
+                    }
+                }
+            }
+            let pick = pick.map(|(i, c, _)| (i, c));
+            let (i, c) = pick.ok_or_else(|| self.bad("the query set is empty"))?;
+            let (x, nrm) = self.corner_probe(&c);
+            self.probe_at(x, nrm, i)?;
         }
-        let phase1 = self.probes.len();
-        let vs = self.phase2()?;
-        let mut vertices = vs;
-        vertices.reverse(); // clockwise walk → counterclockwise
-        if self.verify {
-            self.check_against_readings(&vertices)?;
+        Ok(())
+    }
+
+    fn any_joined(&self) -> Option<usize> {
+        (0..self.e.len()).find(|&i| self.e[i].alive && self.e[i].joined.is_some())
+    }
+
+    fn phase2(&mut self) -> Result<Vec<Point>, ProbingError> {
+        let mut anchor = self
+            .first_run
+            .filter(|&i| self.e[i].alive && self.e[i].joined.is_some())
+            .or_else(|| self.any_joined())
+            .ok_or_else(|| self.bad("the confirmed edge was lost"))?;
+        let mut cur = anchor;
+        let mut last: Option<Point> = None;
+        let mut stalls = 0;
+        for _ in 0..(4 * self.budget + 16) {
+            if !self.e[anchor].alive || self.e[anchor].joined.is_none() {
+                anchor = self
+                    .any_joined()
+                    .ok_or_else(|| self.bad("the confirmed edges were lost"))?;
+                cur = anchor;
+            }
+            if !self.e[cur].alive {
+                cur = anchor;
+            }
+            // Walk over confirmed links.
+            let mut walked = 0;
+            while self.e[cur].joined.is_some() {
+                cur = self.next(cur);
+                walked += 1;
+                if cur == anchor {
+                    return self.vertices();
+                }
+                if walked > self.len {
+                    return Err(self.bad("the ring of confirmed edges does not close"));
+                }
+            }
+            let j = cur;
+            let k = self.next(j);
+            let c = self.corner(j)?;
+            let (x, nrm, after, zero) = match c {
+                Corner::Meet {
+                    x,
+                    on_i,
+                    on_k: Piece::Arc(_),
+                    ..
+                } if matches!(on_i, Piece::In | Piece::Out)
+                    && self.e[j].is_point()
+                    && self.virtual_vertex_at(k, x) =>
+                {
+                    // A line and two p-disks, or two lines and a p-disk, through x: a vertex
+                    // (§II.F), placed without a probe.
+                    let mut en = Entry::disk(x, 0.0);
+                    en.vertex = true;
+                    let (_, ni) = match c {
+                        Corner::Meet { ni, .. } => ((), ni),
+                        _ => unreachable!(),
+                    };
+                    let v = self.link_after(j, en);
+                    self.add_normal(v, ni);
+                    if self.debug {
+                        eprintln!("virtual vertex at ({:.12}, {:.12})", x.x, x.y);
+                    }
+                    self.settle(v)?;
+                    continue;
+                }
+                Corner::Meet { on_k, x, .. }
+                    if !self.e[k].is_point()
+                        && ((!self.e[j].vertex && matches!(on_k, Piece::Arc(_)))
+                            || (x - self.e[j].c).norm() <= self.tol.point) =>
+                {
+                    // Case c: the other end of ζ(k) ∩ ∂R. Also where the corner is the point j
+                    // itself, already known to read 0: the line through it is not yet
+                    // determined and probing it again would tell nothing.
+                    let ck = self.corner(k)?;
+                    let chk = self.chain(k)?;
+                    let (x, n) = match ck {
+                        Corner::Meet {
+                            x,
+                            on_i: Piece::Arc(phi),
+                            nk,
+                            ..
+                        } => (x, u(phi) + u(nk)),
+                        _ => (chk.b, u(chk.nout)),
+                    };
+                    (x, n, k, self.tol.zero)
+                }
+                Corner::Meet { x, .. }
+                    if (x - self.e[j].c).norm() <= self.tol.point
+                        || (self.e[k].is_point() && (x - self.e[k].c).norm() <= self.tol.point) =>
+                {
+                    // The corner is a known point: probing it tells nothing. Probe ∂S(k)
+                    // halfway between j and k instead, on k's arriving line: a disk there
+                    // touches ∂P between the two, away from both.
+                    let ch = self.chain(k)?;
+                    let s = -0.5 * (ch.a - self.e[j].c).norm();
+                    let (x, n) = ch.at(s);
+                    (x, u(n), j, self.tol.zero)
+                }
+                Corner::Meet {
+                    on_i: Piece::In | Piece::Out,
+                    ni,
+                    ..
+                } if self.e[self.prev(j)]
+                    .joined
+                    .is_some_and(|(n0, _)| turn(n0, ni).abs() <= SAME_NORMAL) =>
+                {
+                    // Case b: the end of the confirmed line in the closure of the feasible
+                    // region. A reading within a few nudges there is the vertex ending the
+                    // edge (the corner is on ∂P and the edge cannot run past it).
+                    let (x, n) = self.corner_probe(&c);
+                    (x, n, j, LINE_END_ZERO * self.tol.zero)
+                }
+                _ => {
+                    let (x, n) = self.corner_probe(&c);
+                    (x, n, j, self.tol.zero)
+                }
+            };
+            let (mut x, mut nrm, mut after, mut zero) = (x, nrm, after, zero);
+            if last.is_some_and(|l| (l - x).norm() <= self.tol.point) {
+                // The same point again would read the same: take the next corner along ∂R
+                // that is somewhere else (still a point of Q).
+                stalls += 1;
+                if stalls > 2 {
+                    return Err(self.bad(format!("stalled at ({:.9}, {:.9})", x.x, x.y)));
+                }
+                let mut i = k;
+                let mut found = false;
+                for _ in 0..self.len {
+                    if self.e[i].joined.is_none() {
+                        if let Ok(c) = self.corner(i) {
+                            let (y, n) = self.corner_probe(&c);
+                            if (y - x).norm() > self.tol.point {
+                                (x, nrm, after, zero) = (y, n, i, self.tol.zero);
+                                found = true;
+                                break;
+                            }
+                        }
+                    }
+                    i = self.next(i);
+                }
+                if self.debug {
+                    eprintln!(
+                        "stall at j=#{j}: {}",
+                        if found {
+                            "probing elsewhere"
+                        } else {
+                            "nowhere else"
+                        }
+                    );
+                }
+            } else {
+                stalls = 0;
+            }
+            last = Some(x);
+            self.probe_at_zero(x, nrm, after, zero)?;
         }
-        let acute = acute_angles(&vertices);
-        let bound = probe_bound(vertices.len(), acute);
-        let figure = self.figure();
-        Ok(Reconstruction {
-            vertices,
-            probes: std::mem::take(&mut self.probes),
-            acute,
-            bound,
-            phase1_probes: phase1,
-            figure,
+        Err(ProbingError::BudgetExceeded {
+            budget: self.budget,
         })
+    }
+
+    /// Whether x, on the arc of disk k, is also on the circle of next(k) or on the arriving
+    /// line of a point next(k).
+    fn virtual_vertex_at(&self, k: usize, x: Point) -> bool {
+        let k2 = self.next(k);
+        let en = &self.e[k2];
+        if en.r > 0.0 {
+            ((x - en.c).norm() - en.r).abs() <= self.tol.point
+        } else if let Some((lo, _)) = en.lines {
+            (u(lo).dot(&(x - en.c))).abs() <= self.tol.point && (x - en.c).norm() > self.tol.point
+        } else {
+            false
+        }
+    }
+
+    /// The confirmed vertices, counterclockwise, once every link of X lies on a confirmed line.
+    ///
+    /// Each edge's line is refitted through its two extreme members (the first and last known
+    /// points on it), where it is best determined; consecutive edges whose refitted lines turn
+    /// by less than `MERGE_TURN` are one edge (the same edge confirmed twice, its fits differing
+    /// by rounding); a vertex is the intersection of the lines of its two edges.
+    fn vertices(&self) -> Result<Vec<Point>, ProbingError> {
+        let start = self
+            .any_joined()
+            .ok_or_else(|| self.bad("no confirmed edge"))?;
+        // The ring in order, from a place where the stored lines turn.
+        let mut ring = Vec::with_capacity(self.len);
+        let mut i = start;
+        for _ in 0..self.len {
+            if self.e[i].joined.is_none() {
+                return Err(self.bad("an edge is not confirmed"));
+            }
+            ring.push(i);
+            i = self.next(i);
+        }
+        let m = ring.len();
+        let line_of = |k: usize| self.e[ring[k]].joined.expect("joined");
+        let mut breaks: Vec<usize> = (0..m)
+            .filter(|&k| {
+                let (n1, _) = line_of((k + m - 1) % m);
+                let (n2, _) = line_of(k);
+                turn(n1, n2).abs() > SAME_NORMAL
+            })
+            .collect();
+        // The line of the run from break a to break b (ring positions): the chord of its extreme
+        // members if they are far enough apart to fix its direction, else the stored fit.
+        let fit = |a: usize, b: usize| -> (f64, f64) {
+            let (p, q) = (self.e[ring[a]].c, self.e[ring[b]].c);
+            let d = q - p;
+            if d.norm() >= CHORD_MIN * self.disk.radius {
+                let nu = ang(d) - PI / 2.0;
+                (nu, u(nu).dot(&p.coords))
+            } else {
+                line_of((b + m - 1) % m)
+            }
+        };
+        loop {
+            let nb = breaks.len();
+            if nb < 3 {
+                return Err(self.bad(format!("only {nb} vertices were confirmed")));
+            }
+            let lines: Vec<(f64, f64)> = (0..nb)
+                .map(|t| fit(breaks[t], breaks[(t + 1) % nb]))
+                .collect();
+            // Drop the break of the flattest turn below MERGE_TURN, then refit.
+            let flat = (0..nb)
+                .map(|t| (t, turn(lines[(t + nb - 1) % nb].0, lines[t].0).abs()))
+                .filter(|&(_, a)| a < MERGE_TURN)
+                .min_by(|a, b| a.1.total_cmp(&b.1));
+            if let Some((t, _)) = flat {
+                breaks.remove(t);
+                continue;
+            }
+            let mut vs = Vec::with_capacity(nb);
+            for t in 0..nb {
+                let (n1, h1) = lines[(t + nb - 1) % nb];
+                let (n2, h2) = lines[t];
+                if turn(n1, n2) < 0.0 {
+                    return Err(self.bad("the confirmed edges turn the wrong way"));
+                }
+                let (a, b) = (u(n1), u(n2));
+                let det = a.x * b.y - a.y * b.x;
+                let c = self.e[ring[breaks[t]]].c;
+                let mut v = c;
+                if det.abs() > 1e-12 {
+                    let x = Point::new((h1 * b.y - a.y * h2) / det, (a.x * h2 - h1 * b.x) / det);
+                    if (x - c).norm() <= 1e-6 * self.disk.radius {
+                        v = x;
+                    }
+                }
+                vs.push(v);
+            }
+            return Ok(vs);
+        }
     }
 
     /// A posteriori check: the reconstructed polygon must be convex and explain every reading
@@ -262,677 +1443,38 @@ impl<'o> Run<'o> {
         Ok(())
     }
 
-    /// Phase 1: a point of Q*, else of Q (most recently created first).
-    fn phase1_choice(&mut self) -> Result<(Point, Vector, Placement), ProbingError> {
-        let ring = self.ring.as_ref().expect("ring");
-        if ring.len == 1 {
-            let i = ring.head;
-            let (c, r) = ring.kind(i).as_disk();
-            let pts = match ring.kind(i) {
-                Kind::Disk { .. } => {
-                    super::kit::circle_circle(c, r, d_c(ring), ring.d.radius, self.tol.tangent)
-                }
-                Kind::Cond { p, n } => {
-                    let u = super::kit::rot_cw(n);
-                    super::kit::line_circle(p, u, d_c(ring), ring.d.radius, self.tol.tangent)
-                        .into_iter()
-                        .map(|t| p + t * u)
-                        .collect()
-                }
-            };
-            let q = pts
-                .first()
-                .copied()
-                .ok_or_else(|| ProbingError::Inconsistent {
-                    probes: self.probes.len(),
-                    what: "the first probe disk does not meet the known disk's boundary".into(),
-                })?;
-            let out = (q - ring.d.center).normalize();
-            return Ok((
-                q,
-                out,
-                Placement {
-                    after: i,
-                    at_q: true,
-                },
-            ));
-        }
-        // Scan the stack from the top for Q*, remembering the first Q.
-        let mut fallback: Option<(Point, Vector, usize)> = None;
-        let mut k = self.stack.len();
-        while k > 0 {
-            k -= 1;
-            let a = self.stack[k];
-            if !ring.nodes[a].alive {
-                self.stack.remove(k);
-                continue;
-            }
-            match ring.corner_q(a) {
-                Some((p, nrm, true)) => {
-                    return Ok((
-                        p,
-                        nrm,
-                        Placement {
-                            after: a,
-                            at_q: true,
-                        },
-                    ))
-                }
-                Some((p, nrm, false)) => {
-                    if fallback.is_none() {
-                        fallback = Some((p, nrm, a));
-                    }
-                }
-                None => {
-                    self.stack.remove(k);
-                }
-            }
-        }
-        if fallback.is_none() {
-            // The stack may have lost a corner that is still a query point: scan the ring.
-            let mut i = ring.head;
-            for _ in 0..ring.len {
-                match ring.corner_q(i) {
-                    Some((p, nrm, true)) => {
-                        return Ok((
-                            p,
-                            nrm,
-                            Placement {
-                                after: i,
-                                at_q: true,
-                            },
-                        ))
-                    }
-                    Some((p, nrm, false)) if fallback.is_none() => fallback = Some((p, nrm, i)),
-                    _ => {}
-                }
-                i = ring.next(i);
-            }
-        }
-        let (p, nrm, a) = fallback.ok_or_else(|| ProbingError::Inconsistent {
-            probes: self.probes.len(),
-            what: "the query set is empty but no edge is confirmed".into(),
-        })?;
-        Ok((
-            p,
-            nrm,
-            Placement {
-                after: a,
-                at_q: true,
-            },
-        ))
-    }
-
-    /// Probes, inserts the new disk into X after `place.after`, condenses it with its
-    /// neighbours and propagates confirmations (§III.B).
-    fn probe_and_insert(
-        &mut self,
-        x: Point,
-        nrm: Vector,
-        place: Placement,
-    ) -> Result<(), ProbingError> {
-        let (x, r) = self.read(x, nrm)?;
-        let tol = self.tol;
-        let ring = self.ring();
-        let a = place.after;
-        let id = ring.insert_after(a, Kind::Disk { c: x, r });
-        if r == 0.0 {
-            ring.nodes[id].vertex = place.at_q;
-        }
-        let b = ring.next(id);
-        let mut work: Vec<(usize, Point)> = Vec::new();
-        let mut alive_new = true;
-        for j in [a, b] {
-            if !alive_new || j == id || !ring.nodes[j].alive {
-                continue;
-            }
-            let kn = ring.kind(id);
-            let (x, r) = kn.as_disk();
-            match (kn, ring.kind(j)) {
-                (Kind::Disk { .. }, Kind::Disk { c: cj, r: rj }) if rj > 0.0 => {
-                    let dxy = (x - cj).norm();
-                    if r == 0.0 {
-                        if (dxy - rj).abs() <= tol.zero {
-                            work.push((j, x));
-                        }
-                    } else if dxy + r <= rj + tol.contain {
-                        // C_new ⊂ C_j: they touch P at one point; keep the zero-disk there with
-                        // H(C_j, p).
-                        let p = if dxy > 0.0 {
-                            cj + rj * (x - cj) / dxy
-                        } else {
-                            x
-                        };
-                        ring.nodes[j].kind = Kind::Cond {
-                            p,
-                            n: (cj - p) / rj,
-                        };
-                        ring.remove(id);
-                        alive_new = false;
-                        work.push((j, p));
-                    } else if dxy + rj <= r + tol.contain {
-                        let p = if dxy > 0.0 {
-                            x + r * (cj - x) / dxy
-                        } else {
-                            cj
-                        };
-                        ring.nodes[id].kind = Kind::Cond { p, n: (x - p) / r };
-                        ring.remove(j);
-                        work.push((id, p));
-                    }
-                }
-                (Kind::Disk { .. }, kj) => {
-                    if let Some(q) = kj.known_point() {
-                        let dq = (x - q).norm();
-                        if r == 0.0 {
-                            if dq <= tol.point {
-                                let v = ring.nodes[id].vertex;
-                                ring.nodes[j].vertex |= v;
-                                ring.remove(id);
-                                alive_new = false;
-                            }
-                        } else if (dq - r).abs() <= tol.zero {
-                            ring.nodes[id].kind = Kind::Cond {
-                                p: q,
-                                n: (x - q) / r,
-                            };
-                            work.push((id, q));
-                        }
-                    }
-                }
-                _ => {}
-            }
-        }
-        if alive_new {
-            if let Kind::Disk { c, r: 0.0 } = ring.kind(id) {
-                work.push((id, c));
-            }
-        }
-        let anchor = if alive_new {
-            id
-        } else {
-            ring.alive_at_or_before(a)
-        };
-        let res = self.settle(anchor, work);
-        if std::env::var_os("PROBE_DEBUG").is_some() {
-            eprintln!(
-                "after probe {} at ({:.6},{:.6}) r={r:.6}:\n{}",
-                self.probes.len() - 1,
-                x.x,
-                x.y,
-                self.ring.as_ref().expect("ring").dump()
-            );
-        }
-        res
-    }
-
-    /// Recomputes corners around `m`, then condenses every cp-disk whose contact became known,
-    /// until nothing changes (capped).
-    fn settle(&mut self, m: usize, mut work: Vec<(usize, Point)>) -> Result<(), ProbingError> {
-        let mut touched: Vec<usize> = vec![m];
-        let mut guard = 0usize;
-        loop {
-            guard += 1;
-            if guard > 10_000 {
-                return Err(ProbingError::Inconsistent {
-                    probes: self.probes.len(),
-                    what: "condensation did not settle".into(),
-                });
-            }
-            while let Some((i, p)) = work.pop() {
-                let more = self.condense_at(i, p);
-                for j in more {
-                    touched.push(j);
-                }
-                touched.push(self.ring().alive_at_or_before(i));
-            }
-            // Recompute corners around everything touched.
-            let mut around: Vec<usize> = Vec::new();
-            {
-                let ring = self.ring.as_ref().expect("ring");
-                if ring.len <= 8 {
-                    let mut i = ring.head;
-                    for _ in 0..ring.len {
-                        around.push(i);
-                        i = ring.next(i);
-                    }
-                } else {
-                    for &t in &touched {
-                        let t = ring.alive_at_or_before(t);
-                        let mut w = ring.prev(ring.prev(t));
-                        for _ in 0..4 {
-                            around.push(w);
-                            w = ring.next(w);
-                        }
-                    }
-                }
-            }
-            touched.clear();
-            self.refine_edge_lines(&around);
-            let passes = if self.ring().len <= 8 { 3 } else { 2 };
-            for _ in 0..passes {
-                for &i in &around {
-                    if self.ring().nodes[i].alive {
-                        self.ring().compute_corner(i);
-                    }
-                }
-            }
-            for &i in &around {
-                self.stack.push(i);
-            }
-            // Which disks now have a determined contact?
-            let mut check: Vec<usize> = Vec::new();
-            {
-                let ring = self.ring.as_ref().expect("ring");
-                for &i in &around {
-                    if !ring.nodes[i].alive {
-                        continue;
-                    }
-                    check.push(i);
-                    check.push(ring.next(i));
-                }
-            }
-            check.sort_unstable();
-            check.dedup();
-            for i in check {
-                let ring = self.ring.as_ref().expect("ring");
-                if !ring.nodes[i].alive || ring.len < 3 {
-                    continue;
-                }
-                match ring.determined_contact(i) {
-                    Ok(Some(p)) => work.push((i, p)),
-                    Ok(None) => {}
-                    Err(c) => return Err(self.contradiction(c)),
-                }
-            }
-            // Edges confirmed among the window (Phase 1 stops at the first).
-            if self.first_edge.is_none() {
-                let ring = self.ring.as_ref().expect("ring");
-                for &i in &around {
-                    if ring.nodes[i].alive && self.edge_joined(i, ring.next(i)) {
-                        self.first_edge = Some((i, ring.next(i)));
-                        break;
-                    }
-                }
-            }
-            if work.is_empty() {
-                return Ok(());
-            }
-        }
-    }
-
-    /// Node `i`'s contact is the point `p` of P: make it a condensed zero-disk with H(C_i, p), and
-    /// condense every neighbour whose circle passes through `p` (they touch P there too).
-    /// Returns the nodes changed.
-    fn condense_at(&mut self, i: usize, p: Point) -> Vec<usize> {
-        let tol = self.tol;
-        let ring = self.ring();
-        let mut changed = Vec::new();
-        if !ring.nodes[i].alive {
-            return changed;
-        }
-        if let Kind::Disk { c, r } = ring.kind(i) {
-            if r > 0.0 {
-                let n = (c - p) / (c - p).norm().max(f64::MIN_POSITIVE);
-                ring.nodes[i].kind = Kind::Cond { p, n };
-                changed.push(i);
-            }
-        }
-        // Neighbours through p, walking outwards while they touch p.
-        for dir in [false, true] {
-            let mut j = if dir { ring.next(i) } else { ring.prev(i) };
-            for _ in 0..6 {
-                if j == i || !ring.nodes[j].alive {
-                    break;
-                }
-                let nextj = if dir { ring.next(j) } else { ring.prev(j) };
-                match ring.kind(j) {
-                    Kind::Disk { c, r } if r > 0.0 && ((c - p).norm() - r).abs() <= tol.zero => {
-                        ring.nodes[j].kind = Kind::Cond { p, n: (c - p) / r };
-                        changed.push(j);
-                    }
-                    Kind::Disk { c, r } if r == 0.0 && (c - p).norm() <= tol.point => {
-                        // A zero-disk at p is the same point of P: merge it.
-                        if matches!(ring.kind(i), Kind::Cond { .. }) {
-                            let v = ring.nodes[j].vertex;
-                            ring.nodes[i].vertex |= v;
-                            ring.remove(j);
-                        } else {
-                            break;
-                        }
-                    }
-                    Kind::Cond { p: q, .. } if (q - p).norm() <= tol.point => {}
-                    _ => break,
-                }
-                j = nextj;
-            }
-        }
-        self.sort_group(i);
-        changed
-    }
-
-    /// Orders the condensed cp-disks sharing one contact point by their lines, turning clockwise
-    /// (§II.C: cp-disks with one contact point are ordered by their tangent lines).
-    fn sort_group(&mut self, i: usize) {
-        let tol = self.tol;
-        let ring = self.ring();
-        let Some(p) = ring.kind(i).known_point() else {
-            return;
-        };
-        let same = |k: Kind| k.known_point().is_some_and(|q| (q - p).norm() <= tol.point);
-        let mut first = i;
-        for _ in 0..8 {
-            let pv = ring.prev(first);
-            if pv == i || !same(ring.kind(pv)) {
-                break;
-            }
-            first = pv;
-        }
-        let mut members = vec![first];
-        let mut j = ring.next(first);
-        while j != first && same(ring.kind(j)) && members.len() < 8 {
-            members.push(j);
-            j = ring.next(j);
-        }
-        if members.len() < 2 {
-            return;
-        }
-        let mut kinds: Vec<(Kind, bool)> = members
-            .iter()
-            .map(|&m| (ring.kind(m), ring.nodes[m].vertex))
-            .collect();
-        let ref_dir = kinds
-            .iter()
-            .find_map(|(k, _)| k.line_dir())
-            .unwrap_or(Vector::x());
-        let key = |k: &Kind| -> f64 {
-            match k.line_dir() {
-                Some(d) => -cross(&ref_dir, &d).atan2(ref_dir.dot(&d)),
-                // A plain zero-disk goes first.
-                None => f64::NEG_INFINITY,
-            }
-        };
-        kinds.sort_by(|a, b| key(&a.0).total_cmp(&key(&b.0)));
-        for (m, (k, v)) in members.iter().zip(kinds) {
-            ring.nodes[*m].kind = k;
-            ring.nodes[*m].vertex = v;
-        }
-    }
-
-    /// Where two consecutive known points confirm an edge, the condensed lines along it are
-    /// replaced by the line through the two points: a degenerate arc's midpoint may lie up to
-    /// `arc` off its true contact along the circle, which tilts the circle's tangent, but not
-    /// the chord between two contacts.
-    fn refine_edge_lines(&mut self, around: &[usize]) {
-        for &a in around {
-            let ring = self.ring.as_ref().expect("ring");
-            if !ring.nodes[a].alive {
-                continue;
-            }
-            let b = ring.next(a);
-            if !self.edge_joined(a, b) {
-                continue;
-            }
-            let ring = self.ring.as_ref().expect("ring");
-            let (pa, pb) = (
-                ring.kind(a).known_point().expect("known"),
-                ring.kind(b).known_point().expect("known"),
-            );
-            let n_pq = rot90((pb - pa).normalize());
-            let ring = self.ring();
-            for j in [a, b] {
-                if let Kind::Cond { p, n } = ring.kind(j) {
-                    if cross(&n, &n_pq).abs() < 1e-6 && n.dot(&n_pq) > 0.0 {
-                        ring.nodes[j].kind = Kind::Cond { p, n: n_pq };
-                    }
-                }
-            }
-        }
-    }
-
-    /// Consecutive known points `a`, `b` of ∂P lie on a common supporting line (the line of
-    /// either when condensed): the segment between them is part of an edge (§II.F).
-    fn edge_joined(&self, a: usize, b: usize) -> bool {
-        let ring = self.ring.as_ref().expect("ring");
-        if a == b {
-            return false;
-        }
-        let (Some(pa), Some(pb)) = (ring.kind(a).known_point(), ring.kind(b).known_point()) else {
-            return false;
-        };
-        if (pb - pa).norm() <= self.tol.point {
-            return false;
-        }
-        let on = |k: Kind, q: Point| match k {
-            Kind::Cond { p, n } => n.dot(&(q - p)).abs() <= self.tol.point,
-            _ => false,
-        };
-        on(ring.kind(a), pb) || on(ring.kind(b), pa)
-    }
-
-    /// Phase 2 with Next Edge (§III.A, step 2): walks the edges clockwise from e_1 and returns
-    /// the vertices v_1, …, v_n in clockwise order.
-    fn phase2(&mut self) -> Result<Vec<Point>, ProbingError> {
-        let (e1a, e1b) = self.first_edge.expect("phase 1 ended with an edge");
-        let ring = self.ring.as_ref().expect("ring");
-        let pa = ring.kind(e1a).known_point().expect("known");
-        let pb = ring.kind(e1b).known_point().expect("known");
-        let e1 = (pa, (pb - pa).normalize());
-        let mut edge = e1;
-        let mut cur = e1b;
-        let mut vertices: Vec<Point> = Vec::new();
-        let mut last_probe: Option<Point> = None;
-        let mut stalls = 0usize;
-        let tol = self.tol;
-        let on_line = |l: (Point, Vector), q: Point| cross(&l.1, &(q - l.0)).abs() <= tol.point;
-        loop {
-            cur = self.ring().alive_at_or_before(cur);
-            // Advance along known points.
-            let mut steps = 0usize;
-            loop {
-                steps += 1;
-                let ring = self.ring.as_ref().expect("ring");
-                if steps > ring.len + 4 {
-                    return Err(ProbingError::Inconsistent {
-                        probes: self.probes.len(),
-                        what: "the edge walk went round without closing".into(),
-                    });
-                }
-                let nx = ring.next(cur);
-                let (Some(q), Some(pc)) =
-                    (ring.kind(nx).known_point(), ring.kind(cur).known_point())
-                else {
-                    break;
-                };
-                if (q - pc).norm() <= tol.point {
-                    cur = nx;
-                    continue;
-                }
-                if on_line(edge, q) {
-                    // Refit the edge through its first point and the farthest one seen.
-                    if (q - edge.0).norm() > (pc - edge.0).norm() {
-                        edge.1 = (q - edge.0).normalize();
-                    }
-                    cur = nx;
-                    continue;
-                }
-                if self.edge_joined(cur, nx) {
-                    vertices.push(pc);
-                    edge = (pc, (q - pc).normalize());
-                    cur = nx;
-                    if vertices.len() > 2 * self.ring().len + 8 {
-                        return Err(ProbingError::Inconsistent {
-                            probes: self.probes.len(),
-                            what: "more vertices than cp-disks".into(),
-                        });
-                    }
-                    if on_line(e1, q) && on_line(e1, pc) && edge.1.dot(&e1.1) > 0.0 {
-                        return Ok(vertices);
-                    }
-                    continue;
-                }
-                break;
-            }
-            let ring = self.ring.as_ref().expect("ring");
-            let pc = ring
-                .kind(cur)
-                .known_point()
-                .ok_or_else(|| ProbingError::Inconsistent {
-                    probes: self.probes.len(),
-                    what: "the edge walk lost its confirmed point".into(),
-                })?;
-            // Is pc a confirmed vertex? (a flagged zero reading, or a condensed line at pc that
-            // is not the current edge's line)
-            let mut vertex = false;
-            {
-                let mut j = cur;
-                for _ in 0..8 {
-                    let k = ring.kind(j);
-                    if k.known_point().is_none_or(|q| (q - pc).norm() > tol.point) {
-                        break;
-                    }
-                    if ring.nodes[j].vertex {
-                        vertex = true;
-                    }
-                    if let Some(d) = k.line_dir() {
-                        if cross(&d, &edge.1).abs() > 1e-9 {
-                            vertex = true;
-                        }
-                    }
-                    j = ring.prev(j);
-                    if j == cur {
-                        break;
-                    }
-                }
-            }
-            let nx = ring.next(cur);
-            let corner = ring.nodes[cur].corner;
-            let (x, nrm, place) = if vertex {
-                // Case (a), Next Edge: the far end of the last condensed line at v_{t−1}.
-                match corner {
-                    Corner::Meet { p, nrm, .. } => (
-                        p,
-                        nrm,
-                        Placement {
-                            after: cur,
-                            at_q: true,
-                        },
-                    ),
-                    Corner::Gap { exit, nexit, .. } => (
-                        exit,
-                        nexit,
-                        Placement {
-                            after: cur,
-                            at_q: true,
-                        },
-                    ),
-                    _ => {
-                        return Err(ProbingError::Inconsistent {
-                            probes: self.probes.len(),
-                            what: "no corner after a confirmed vertex".into(),
-                        })
-                    }
-                }
-            } else {
-                match corner {
-                    Corner::Meet { b_arc: true, .. } => {
-                        // Case (c): the other end of ζ(nx) ∩ ∂R.
-                        let (arc, _s0, s1) =
-                            ring.arc_portion(nx)
-                                .ok_or_else(|| ProbingError::Inconsistent {
-                                    probes: self.probes.len(),
-                                    what: "case (c) without an arc".into(),
-                                })?;
-                        let s1 = s1.clamp(0.0, arc.span);
-                        let q = arc.at(s1);
-                        let at_q = match ring.nodes[nx].corner {
-                            Corner::Meet { p, a_arc: true, .. } => (p - q).norm() <= tol.point,
-                            Corner::Gap {
-                                exit, a_arc: true, ..
-                            } => (exit - q).norm() <= tol.point,
-                            _ => false,
-                        };
-                        let nrm = match ring.nodes[nx].corner {
-                            Corner::Meet { p, nrm, .. } if at_q && (p - q).norm() <= tol.point => {
-                                nrm
-                            }
-                            _ => (arc.c - q) / arc.r,
-                        };
-                        (q, nrm, Placement { after: nx, at_q })
-                    }
-                    Corner::Meet { p, nrm, .. } => (
-                        p,
-                        nrm,
-                        Placement {
-                            after: cur,
-                            at_q: true,
-                        },
-                    ),
-                    Corner::Gap { exit, nexit, .. } => (
-                        exit,
-                        nexit,
-                        Placement {
-                            after: cur,
-                            at_q: true,
-                        },
-                    ),
-                    _ => {
-                        return Err(ProbingError::Inconsistent {
-                            probes: self.probes.len(),
-                            what: "the confirmed line has no end in R".into(),
-                        })
-                    }
-                }
-            };
-            if let Some(lp) = last_probe {
-                if (lp - x).norm() <= tol.point {
-                    stalls += 1;
-                    if stalls > 2 {
-                        return Err(ProbingError::Inconsistent {
-                            probes: self.probes.len(),
-                            what: format!("stalled at ({:.9}, {:.9})", x.x, x.y),
-                        });
-                    }
-                } else {
-                    stalls = 0;
-                }
-            }
-            last_probe = Some(x);
-            self.probe_and_insert(x, nrm, place)?;
-        }
-    }
-
     fn figure(&self) -> FigureState {
         let mut f = FigureState {
             disk: Some(self.disk),
             ..Default::default()
         };
-        let Some(ring) = self.ring.as_ref() else {
+        let Some(start) = self.e.iter().position(|e| e.alive) else {
             return f;
         };
-        let mut i = ring.head;
-        for _ in 0..ring.len {
-            match ring.kind(i) {
-                Kind::Cond { p, n } => f.condensed.push((p, super::kit::rot_cw(n))),
-                Kind::Disk { c, r } => f.open_disks.push(Disk {
-                    center: c,
-                    radius: r,
+        let mut i = start;
+        for _ in 0..self.len {
+            let en = &self.e[i];
+            match en.lines {
+                Some((lo, hi)) if en.is_point() => {
+                    f.condensed.push((en.c, w(lo)));
+                    if turn(lo, hi) > SAME_NORMAL {
+                        f.condensed.push((en.c, w(hi)));
+                    }
+                }
+                _ if en.r > 0.0 => f.open_disks.push(Disk {
+                    center: en.c,
+                    radius: en.r,
                 }),
+                _ => {}
             }
-            if ring.len >= 2 {
-                if let Some((p, _, star)) = ring.corner_q(i) {
-                    f.query.push((p, star));
-                }
-                if let Corner::Gap { entry, .. } = ring.nodes[i].corner {
-                    f.query.push((entry, true));
+            if en.joined.is_none() && self.len >= 2 {
+                if let Ok(c) = self.corner(i) {
+                    let (x, _) = self.corner_probe(&c);
+                    f.query.push((x, Self::is_q_star(&c)));
                 }
             }
-            i = ring.next(i);
+            i = self.next(i);
         }
         f
     }
-}
-
-fn d_c(r: &Ring) -> Point {
-    r.d.center
 }

@@ -2,7 +2,7 @@
 //! produced the readings).
 
 use super::*;
-use crate::geometry::{pt, Point, Polygon};
+use crate::geometry::{pt, ConvexPolygon, Point, Polygon};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
@@ -95,13 +95,14 @@ fn random_case(rng: &mut ChaCha8Rng, t: usize) -> (Family, Polygon, Disk, f64) {
 
 /// Algorithm 1 over 10 000 random convex polygons of every family (with the near-degenerate
 /// ones): every run matches the true polygon to 1e-7 of its size, stays within 3.5n + k + 2
-/// probes and never probes inside. Prints the failures by kind.
+/// probes and never probes inside. Prints the failures by family and kind.
 ///
-/// Known failing (docs/probing.md, "Status"): about a third of the runs fail. Run with
+/// Known failing (docs/probing.md, "Status"): about one run in twenty fails, most of them in the
+/// near-flat and short-edge families. Run with
 /// `cargo test --release --lib sensing::probing -- --ignored ten_thousand --nocapture`
 /// (`PROBE_TRIALS=n` for fewer, `PROBE_TRIAL=i PROBE_DEBUG=1` to trace one).
 #[test]
-#[ignore = "Algorithm 1 does not yet succeed on every random polygon (see docs/probing.md)"]
+#[ignore = "Algorithm 1 fails on about 5% of random polygons (see docs/probing.md, Status)"]
 fn ten_thousand_random_polygons() {
     let trials: usize = std::env::var("PROBE_TRIALS")
         .ok()
@@ -144,28 +145,49 @@ fn ten_thousand_random_polygons() {
     assert!(fails.is_empty(), "{} of {trials} runs failed", fails.len());
 }
 
-/// Bounded noise never panics or loops: every run returns, and an answer, when given, explains
-/// every reading to within the widened tolerance.
+/// Bounded noise never panics or loops: every run returns within its budget, and an answer,
+/// when given, explains every reading to within the widened tolerance (checked here against
+/// the answer itself, independently of the run's own check). Prints how many runs answered
+/// and how far the answers are from the truth, in units of ε (docs/probing.md, Status).
 #[test]
 fn noisy_readings_end_with_an_answer_or_a_typed_error() {
     let mut rng = ChaCha8Rng::seed_from_u64(5);
+    let (mut answered, mut worst) = (0, 0.0f64);
     for t in 0..200 {
         let fam = Family::ALL[t % Family::ALL.len()];
         let n = rng.random_range(3..12);
         let poly = fam.sample(&mut rng, n);
         let disk = Disk::around(&poly, 0.5);
         let eps = 10f64.powf(rng.random_range(-9.0..-3.0)) * disk.radius;
+        let tol = Tolerances::for_noise(eps, disk.radius);
         let opts = ProbeOptions {
-            tolerances: Tolerances::for_noise(eps, disk.radius),
+            tolerances: tol,
             max_probes: 200,
             ..Default::default()
         };
         let mut o = NoisyOracle::new(PolygonOracle::new((*poly).clone()), eps, t as u64);
         match reconstruct(&mut o, disk, &opts) {
-            Ok(r) => assert!(r.count() <= 200),
+            Ok(r) => {
+                assert!(r.count() <= 200);
+                let got = ConvexPolygon::new(r.vertices.clone()).expect("a convex answer");
+                for pr in &r.probes {
+                    let b = got.boundary_distance(&pr.point);
+                    let inside = got.containment(&pr.point) == crate::geometry::Containment::Inside;
+                    let d = if inside { -b } else { b };
+                    assert!(
+                        (d - pr.reading).abs() <= tol.inconsistent * disk.radius * (1.0 + 1e-9),
+                        "run {t}: the answer is {d} from probe {} which read {}",
+                        pr.index,
+                        pr.reading
+                    );
+                }
+                answered += 1;
+                worst = worst.max(vertex_match(&poly, &r.vertices) / eps);
+            }
             Err(e) => assert!(!e.to_string().is_empty()),
         }
     }
+    eprintln!("noisy readings: {answered} of 200 runs answered; worst vertex error {worst:.3e} ε");
 }
 
 #[test]
