@@ -5,7 +5,7 @@ use super::{CliError, Globals, Outcome, PartArgs, PoseArg};
 use crate::geometry::{ConvexPolygon, Point, Polygon, Pose};
 use crate::sensing::probing::{
     identify, reconstruct, Disk, NoisyOracle, PolygonOracle, ProbeOptions, ProbeRecord,
-    ProbingError, Tolerances,
+    ProbingError, Strategy, Tolerances,
 };
 use clap::Args;
 use serde_json::{json, Value};
@@ -78,9 +78,22 @@ pub struct SenseProbeArgs {
     /// Give up after this many probes.
     #[arg(long, default_value_t = 100_000)]
     max_probes: usize,
+    /// How Algorithm 1 chooses probes: `paper` (Phase 1, then the walk along the edges) or
+    /// `query-only` (a baseline: Phase 1's choice until every edge is confirmed).
+    #[arg(long, value_enum, default_value_t = StrategyArg::Paper)]
+    strategy: StrategyArg,
     /// Write a figure like the paper's Fig. 1 (disks, Q, the confirmed polygon) to FILE.
     #[arg(long, value_name = "FILE")]
     svg: Option<std::path::PathBuf>,
+}
+
+/// `--strategy`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+enum StrategyArg {
+    /// The paper's Phase 1 then Phase 2 walk.
+    Paper,
+    /// Phase 1's choice to the end.
+    QueryOnly,
 }
 
 fn parse_disk(s: &str) -> Result<Disk, CliError> {
@@ -152,6 +165,10 @@ pub fn run(a: &SenseProbeArgs, g: &Globals) -> Result<Outcome, CliError> {
         max_probes: a.max_probes.max(2),
         start_angle: a.start_angle.0,
         verify: true,
+        strategy: match a.strategy {
+            StrategyArg::Paper => Strategy::Paper,
+            StrategyArg::QueryOnly => Strategy::QueryOnly,
+        },
     };
     let mut oracle = NoisyOracle::new(PolygonOracle::new(placed.clone()), a.noise, a.seed);
     let mut doc = json!({

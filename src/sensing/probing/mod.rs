@@ -20,7 +20,7 @@ pub use disk::Disk;
 pub use error::ProbingError;
 pub use families::Family;
 pub use identify::{identify, Identification};
-pub use options::{ProbeOptions, Tolerances};
+pub use options::{ProbeOptions, Strategy, Tolerances};
 pub use oracle::{NoisyOracle, PolygonOracle, ProbeOracle, ProbeRecord, RecordingOracle};
 pub use reconstruct::{acute_angles, probe_bound, reconstruct, FigureState, Reconstruction};
 

@@ -93,16 +93,32 @@ pub struct ProbeOptions {
     /// Check the result against every reading before returning it (O(n) per probe); a
     /// mismatch is reported as [`super::ProbingError::Inconsistent`] instead of a wrong polygon.
     pub verify: bool,
+    /// How Algorithm 1 chooses its probes.
+    pub strategy: Strategy,
+}
+
+/// How [`super::reconstruct`] chooses its probes.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Strategy {
+    /// The paper's: Phase 1 on the query set until an edge is confirmed, then the Phase 2
+    /// walk along the edges (cases a, b, c).
+    #[default]
+    Paper,
+    /// A baseline without the walk: Phase 1's choice (a point of Q*, else Q, the most recently
+    /// changed first) until every edge is confirmed. Same updates and confirmations.
+    QueryOnly,
 }
 
 impl Default for ProbeOptions {
-    /// Exact tolerances, a budget of 100 000 probes, the first probe at angle 0, verification on.
+    /// Exact tolerances, a budget of 100 000 probes, the first probe at angle 0, verification
+    /// on, the paper's strategy.
     fn default() -> Self {
         ProbeOptions {
             tolerances: Tolerances::default(),
             max_probes: 100_000,
             start_angle: 0.0,
             verify: true,
+            strategy: Strategy::Paper,
         }
     }
 }

@@ -30,7 +30,7 @@
 //! (a point of the query set Q, §II.F; in Q* unless it is the crossing of two circles), or, if
 //! chain(i) leaves D first, the arc of ∂D between the two chains (a *gap*, whose exit is in Q).
 
-use super::{Disk, ProbeOptions, ProbeOracle, ProbeRecord, ProbingError, Tolerances};
+use super::{Disk, ProbeOptions, ProbeOracle, ProbeRecord, ProbingError, Strategy, Tolerances};
 use crate::geometry::{cross, Containment, ConvexPolygon, Point, Vector};
 use std::f64::consts::{PI, TAU};
 
@@ -157,6 +157,7 @@ pub fn reconstruct(
         first_run: None,
         stack: Vec::new(),
         phase1: 0,
+        baseline: opts.strategy == Strategy::QueryOnly,
         debug: std::env::var_os("PROBE_DEBUG").is_some(),
     };
     let vertices = run.go(opts.start_angle)?;
@@ -434,6 +435,8 @@ struct Run<'o> {
     /// Phase 1 query stack: entries whose corner changed, most recent last.
     stack: Vec<usize>,
     phase1: usize,
+    /// [`Strategy::QueryOnly`]: Phase 1's choice until every edge is confirmed.
+    baseline: bool,
     debug: bool,
 }
 
@@ -561,6 +564,9 @@ impl Run<'_> {
         self.stack = vec![e0, self.e[e0].next];
         self.phase1()?;
         self.phase1 = self.probes.len();
+        if self.baseline {
+            return self.vertices();
+        }
         self.phase2()
     }
 
@@ -1085,7 +1091,7 @@ impl Run<'_> {
                 continue;
             }
             let p = self.prev(i);
-            if self.first_run.is_none() {
+            if self.first_run.is_none() || self.baseline {
                 self.stack.push(p);
                 self.stack.push(i);
             }
@@ -1122,7 +1128,11 @@ impl Run<'_> {
 
     fn phase1(&mut self) -> Result<(), ProbingError> {
         let mut guard = 0;
-        while self.first_run.is_none() {
+        while if self.baseline {
+            !self.all_joined()
+        } else {
+            self.first_run.is_none()
+        } {
             guard += 1;
             if guard > self.budget + 10 {
                 return Err(ProbingError::BudgetExceeded {
@@ -1131,13 +1141,15 @@ impl Run<'_> {
             }
             // Q* before Q (§III.A step 1), the most recently changed corners first.
             let rank = |c: &Corner| if Self::is_q_star(c) { 0 } else { 2 };
-            self.stack.retain(|&i| self.e[i].alive);
+            self.stack.retain(|&i| self.e[i].alive && self.e[i].joined.is_none());
             self.stack.dedup();
             let mut order: Vec<usize> = self.stack.iter().rev().copied().collect();
             let start = self.e.iter().position(|e| e.alive).unwrap_or(0);
             let mut i = start;
             for _ in 0..self.len {
-                order.push(i);
+                if self.e[i].joined.is_none() {
+                    order.push(i);
+                }
                 i = self.next(i);
             }
             let mut pick: Option<(usize, Corner, u8)> = None;
@@ -1157,6 +1169,10 @@ impl Run<'_> {
             self.probe_at(x, nrm, i)?;
         }
         Ok(())
+    }
+
+    fn all_joined(&self) -> bool {
+        self.len >= 3 && self.e.iter().all(|e| !e.alive || e.joined.is_some())
     }
 
     fn any_joined(&self) -> Option<usize> {

@@ -79,6 +79,27 @@ fn reconstructs_a_square_and_a_triangle() {
     check_one(&tri, Disk::new(pt(0.8, 0.5), 3.0).unwrap(), 1.0).unwrap();
 }
 
+/// The baseline strategy (Phase 1's choice to the end, no walk) determines the same polygons,
+/// with the same updates and confirmations.
+#[test]
+fn the_query_only_baseline_determines_a_square_and_a_triangle() {
+    let sq = Polygon::new(vec![pt(0.0, 0.0), pt(1.0, 0.0), pt(1.0, 1.0), pt(0.0, 1.0)]).unwrap();
+    let tri = Polygon::new(vec![pt(0.0, 0.0), pt(2.0, 0.0), pt(0.5, 1.5)]).unwrap();
+    for (poly, disk, start) in [
+        (&sq, Disk::new(pt(0.5, 0.5), 2.0).unwrap(), 0.3),
+        (&tri, Disk::new(pt(0.8, 0.5), 3.0).unwrap(), 1.0),
+    ] {
+        let opts = ProbeOptions {
+            start_angle: start,
+            strategy: Strategy::QueryOnly,
+            ..Default::default()
+        };
+        let r = reconstruct(&mut PolygonOracle::new(poly.clone()), disk, &opts).unwrap();
+        assert_eq!(r.vertices.len(), poly.len());
+        assert!(vertex_match(poly, &r.vertices) < 1e-9 * size(poly));
+    }
+}
+
 /// One random case of the big test: a family, a size, a disk margin and a start angle.
 fn random_case(rng: &mut ChaCha8Rng, t: usize) -> (Family, Polygon, Disk, f64) {
     let fam = Family::ALL[t % Family::ALL.len()];
