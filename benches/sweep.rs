@@ -15,6 +15,7 @@ fn sweep(threads: usize) -> serde_json::Value {
         seed: 1,
         site_ratio: None,
         parts_file: None,
+        exact_budget: None,
     };
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)

@@ -29,6 +29,10 @@ pub struct ExperimentArgs {
     /// World file whose parts the experiment uses (default: worlds/parts.toml).
     #[arg(long, value_name = "FILE")]
     pub parts: Option<std::path::PathBuf>,
+    /// Node cap of the exact minimum search in each scene of `sampling-sparse` and
+    /// `sampling-dense` (default 300000; 0 skips the search).
+    #[arg(long, value_name = "NODES")]
+    pub exact_budget: Option<u64>,
     #[command(flatten)]
     pub jobs: JobsArgs,
     /// Run only shard K of N (1-based) of the trials: trials K−1, K−1+N, ... (with `--json`,
@@ -76,6 +80,7 @@ pub fn run(a: &ExperimentArgs, _g: &Globals) -> Result<Outcome, CliError> {
         seed: a.seed,
         site_ratio: a.site_ratio,
         parts_file: a.parts.clone(),
+        exact_budget: a.exact_budget,
     };
     let pool = a.jobs.pool()?;
     let Some(shard) = a.shard else {
@@ -144,6 +149,7 @@ pub fn params_json(p: &ExperimentParams) -> Value {
         "seed": p.seed,
         "site_ratio": p.site_ratio,
         "parts": p.parts_file.as_ref().map(|f| f.display().to_string()),
+        "exact_budget": p.exact_budget,
     })
 }
 
@@ -179,6 +185,7 @@ pub fn params_from_json(v: &Value) -> Result<ExperimentParams, String> {
         seed,
         site_ratio,
         parts_file,
+        exact_budget: opt_u64("exact_budget")?,
     })
 }
 

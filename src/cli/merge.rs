@@ -120,8 +120,9 @@ fn check_set(mut pieces: Vec<Piece>) -> Result<Vec<Piece>, CliError> {
         match p.kind {
             Kind::Experiment => {
                 same(p, "/name", "experiment")?;
-                for key in ["seed", "trials", "site_ratio", "parts"] {
-                    same(p, &format!("/shard/params/{key}"), &format!("--{key}"))?;
+                for key in ["seed", "trials", "site_ratio", "parts", "exact_budget"] {
+                    let flag = format!("--{}", key.replace('_', "-"));
+                    same(p, &format!("/shard/params/{key}"), &flag)?;
                 }
                 same(p, "/shard/trials", "total trials")?;
             }

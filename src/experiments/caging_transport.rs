@@ -461,11 +461,13 @@ mod tests {
             seed: 1,
             site_ratio: None,
             parts_file: Some("worlds/no_such_world.toml".into()),
+            exact_budget: None,
         };
         assert!(matches!((spec.run)(&p), Err(ExperimentError::Input(_))));
         let p = ExperimentParams {
             trials: Some(0),
             parts_file: None,
+            exact_budget: None,
             ..p
         };
         assert!(matches!((spec.run)(&p), Err(ExperimentError::Input(_))));

@@ -186,6 +186,7 @@ mod tests {
             seed: 3,
             site_ratio: None,
             parts_file: None,
+            exact_budget: None,
         };
         let r = stable_counts(&p).unwrap();
         assert_eq!(r.rows.len(), SOURCES.len());

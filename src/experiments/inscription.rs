@@ -1,6 +1,6 @@
 //! Experiments of sensing by inscription: Tables 1, 2 and 3 of Jia & Erdmann 1994, §2.3.
 
-use super::{ExperimentError, ExperimentParams, ExperimentResult, ExperimentSpec};
+use super::{parallel, ExperimentError, ExperimentParams, ExperimentResult, ExperimentSpec};
 use crate::geometry::{angle_diff, ConvexPolygon, Pose, Vector};
 use crate::sensing::inscription::instances::{
     cone_of, random_pose, supporting_half_planes, DataSource,
@@ -56,6 +56,14 @@ struct Row {
 }
 
 impl Row {
+    /// A row from its trials' `(vertices, poses)`, in trial order.
+    fn from_trials(outs: &[(usize, usize)]) -> Row {
+        Row {
+            vertices: outs.iter().map(|o| o.0).collect(),
+            poses: outs.iter().map(|o| o.1).collect(),
+        }
+    }
+
     fn json(&self, label: &str, paper_mean: f64) -> Value {
         let range = |v: &[usize]| {
             format!(
@@ -77,10 +85,10 @@ impl Row {
     }
 }
 
-fn rng_for(p: &ExperimentParams, row: u64) -> ChaCha8Rng {
-    let mut r = ChaCha8Rng::seed_from_u64(p.seed);
-    r.set_stream(row);
-    r
+/// The generator of trial `t` of row `row` (rows are numbered across the experiments: 0.. for
+/// Table 1, 100.. Table 2, 200.. Table 3, 300.. noise, 400.. shape).
+fn rng_for(p: &ExperimentParams, row: u64, t: usize) -> ChaCha8Rng {
+    ChaCha8Rng::seed_from_u64(parallel::trial_seed(p.seed, &[row, t as u64]))
 }
 
 fn internal(e: impl std::fmt::Display) -> ExperimentError {
@@ -90,17 +98,21 @@ fn internal(e: impl std::fmt::Display) -> ExperimentError {
 /// Table 1 (§2.3): three supporting lines drawn with uniform normals.
 fn halfplanes(p: &ExperimentParams) -> Result<ExperimentResult, ExperimentError> {
     let mut res = ExperimentResult::default();
-    for (i, src) in DataSource::ALL.iter().enumerate() {
-        let mut rng = rng_for(p, i as u64);
-        let mut row = Row::default();
-        for _ in 0..p.trials.unwrap_or(src.paper_tests()) {
-            let part = src.polygon(&mut rng);
-            let h = supporting_half_planes(&mut rng, &part);
-            let poses = embed_prepared(&PreparedPart::new(&part), &h).map_err(internal)?;
-            row.vertices.push(part.len());
-            row.poses.push(poses.len());
-        }
-        res.rows.push(row.json(src.label(), TABLE1[i]));
+    let counts: Vec<usize> = DataSource::ALL
+        .iter()
+        .map(|src| p.trials.unwrap_or(src.paper_tests()))
+        .collect();
+    let outs = parallel::trials_by_row(&counts, |i, t| {
+        let src = DataSource::ALL[i];
+        let mut rng = rng_for(p, i as u64, t);
+        let part = src.polygon(&mut rng);
+        let h = supporting_half_planes(&mut rng, &part);
+        let poses = embed_prepared(&PreparedPart::new(&part), &h).map_err(internal)?;
+        Ok((part.len(), poses.len()))
+    })?;
+    for (i, (src, row)) in DataSource::ALL.iter().zip(&outs).enumerate() {
+        res.rows
+            .push(Row::from_trials(row).json(src.label(), TABLE1[i]));
     }
     res.notes.push(
         "Three supporting lines, each with a uniform outward normal (so through vertex p_i with \
@@ -136,24 +148,26 @@ pub(crate) fn cone_trial(
     Ok(poses.len())
 }
 
-fn cone_row(
-    p: &ExperimentParams,
-    row_id: u64,
-    src: DataSource,
-    cones: std::ops::RangeInclusive<usize>,
-    ratio: f64,
-) -> Result<Row, ExperimentError> {
-    let mut rng = rng_for(p, row_id);
-    let mut row = Row::default();
-    for _ in 0..p.trials.unwrap_or(src.paper_tests()) {
+/// One row of a cone table: its row number, source, number of cones (drawn uniformly from
+/// the range) and site ratio.
+type ConeRow = (u64, DataSource, std::ops::RangeInclusive<usize>, f64);
+
+/// The rows of a cone table, each of `--trials` (or the source's paper count) instances.
+fn cone_rows(p: &ExperimentParams, specs: &[ConeRow]) -> Result<Vec<Row>, ExperimentError> {
+    let counts: Vec<usize> = specs
+        .iter()
+        .map(|s| p.trials.unwrap_or(s.1.paper_tests()))
+        .collect();
+    let outs = parallel::trials_by_row(&counts, |r, t| {
+        let (row_id, src, cones, ratio) = &specs[r];
+        let mut rng = rng_for(p, *row_id, t);
         let part = src.polygon(&mut rng);
         let prepared = PreparedPart::new(&part);
         let m = rng.random_range(cones.clone());
-        row.vertices.push(part.len());
-        row.poses
-            .push(cone_trial(&mut rng, src, &part, &prepared, m, ratio)?);
-    }
-    Ok(row)
+        let poses = cone_trial(&mut rng, *src, &part, &prepared, m, *ratio)?;
+        Ok((part.len(), poses))
+    })?;
+    Ok(outs.iter().map(|o| Row::from_trials(o)).collect())
 }
 
 /// Table 2 (§2.3): two cones, sites between the bounding square (circle) and one `site_ratio`
@@ -166,8 +180,12 @@ fn two_cones(p: &ExperimentParams) -> Result<ExperimentResult, ExperimentError> 
         )));
     }
     let mut res = ExperimentResult::default();
-    for (i, src) in DataSource::ALL.iter().enumerate() {
-        let row = cone_row(p, 100 + i as u64, *src, 2..=2, ratio)?;
+    let specs: Vec<ConeRow> = (0u64..)
+        .zip(DataSource::ALL)
+        .map(|(i, src)| (100 + i, src, 2..=2, ratio))
+        .collect();
+    let rows = cone_rows(p, &specs)?;
+    for (i, (src, row)) in DataSource::ALL.iter().zip(rows).enumerate() {
         let paper = if ratio == 2.0 { TABLE2[i] } else { f64::NAN };
         let mut v = row.json(src.label(), paper);
         if ratio != 2.0 {
@@ -194,8 +212,12 @@ fn many_cones(p: &ExperimentParams) -> Result<ExperimentResult, ExperimentError>
         (DataSource::Square10, 2..=2, 5.0),
         (DataSource::Square10, 2..=2, 10.0),
     ];
-    for (i, (src, m, ratio)) in groups.into_iter().enumerate() {
-        let row = cone_row(p, 200 + i as u64, src, m.clone(), ratio)?;
+    let specs: Vec<ConeRow> = (0u64..)
+        .zip(groups)
+        .map(|(i, (src, m, ratio))| (200 + i, src, m, ratio))
+        .collect();
+    let rows = cone_rows(p, &specs)?;
+    for (i, ((_, src, m, ratio), row)) in specs.iter().zip(rows).enumerate() {
         let label = if *m.start() == 2 {
             format!("{} (2 cones, ratio {ratio})", src.label())
         } else {
@@ -238,29 +260,32 @@ fn shape(p: &ExperimentParams) -> Result<ExperimentResult, ExperimentError> {
         (3.0, f64::INFINITY),
     ];
     let ratio = p.site_ratio.unwrap_or(2.0);
+    let sources = [DataSource::CircularMarch, DataSource::Square10];
+    let tests = p.trials.unwrap_or(10_000);
+    // Each instance: its elongation bin, Table 1's poses, whether Table 2 gave two poses.
+    let outs = parallel::trials_by_row(&[tests; 2], |row_id, t| {
+        let src = sources[row_id];
+        let mut rng = rng_for(p, 400 + row_id as u64, t);
+        let part = src.polygon(&mut rng);
+        let prepared = PreparedPart::new(&part);
+        let e = elongation(&part);
+        let b = BINS
+            .iter()
+            .position(|(lo, hi)| e >= *lo && e < *hi)
+            .unwrap_or(BINS.len() - 1);
+        let h = supporting_half_planes(&mut rng, &part);
+        let t1 = embed_prepared(&prepared, &h).map_err(internal)?.len();
+        let t2 = cone_trial(&mut rng, src, &part, &prepared, 2, ratio)?;
+        Ok((b, t1, t2 > 1))
+    })?;
     let mut res = ExperimentResult::default();
-    for (row_id, src) in [DataSource::CircularMarch, DataSource::Square10]
-        .into_iter()
-        .enumerate()
-    {
-        let mut rng = rng_for(p, 400 + row_id as u64);
-        let tests = p.trials.unwrap_or(10_000);
+    for (src, instances) in sources.into_iter().zip(outs) {
         // Per bin: polygons, Table 1 poses, Table 2 two-pose cases.
         let mut acc = [(0usize, 0usize, 0usize); BINS.len()];
-        for _ in 0..tests {
-            let part = src.polygon(&mut rng);
-            let prepared = PreparedPart::new(&part);
-            let e = elongation(&part);
-            let b = BINS
-                .iter()
-                .position(|(lo, hi)| e >= *lo && e < *hi)
-                .unwrap_or(BINS.len() - 1);
-            let h = supporting_half_planes(&mut rng, &part);
-            let t1 = embed_prepared(&prepared, &h).map_err(internal)?.len();
-            let t2 = cone_trial(&mut rng, src, &part, &prepared, 2, ratio)?;
+        for (b, t1, two) in instances {
             acc[b].0 += 1;
             acc[b].1 += t1;
-            acc[b].2 += usize::from(t2 > 1);
+            acc[b].2 += usize::from(two);
         }
         for ((lo, hi), (n, t1, t2)) in BINS.iter().zip(acc) {
             let per = |x: usize| {
@@ -299,49 +324,64 @@ fn noise(p: &ExperimentParams) -> Result<ExperimentResult, ExperimentError> {
         DataSource::Circle10,
         DataSource::CircularMarch,
     ];
-    for (row_id, deg) in [0.01f64, 0.1, 0.5].into_iter().enumerate() {
-        let sigma = deg.to_radians();
-        let normal = Normal::new(0.0, sigma).map_err(internal)?;
-        let mut rng = rng_for(p, 300 + row_id as u64);
-        let (mut hits, mut poses, mut found) = (0usize, 0usize, 0usize);
-        let (mut eth, mut exy, mut tth) = (Vec::new(), Vec::new(), Vec::new());
-        for t in 0..trials {
-            let src = sources[t % sources.len()];
-            let part = src.polygon(&mut rng);
-            let truth = random_pose(&mut rng, 3.0);
-            let mut cones = Vec::new();
-            while cones.len() < 2 {
-                let s = truth.apply(&src.site(&mut rng, ratio));
-                let Some(mut c) = cone_of(&part, &truth, &s) else {
-                    continue;
-                };
-                c.left = turn(&c.left, normal.sample(&mut rng));
-                c.right = turn(&c.right, normal.sample(&mut rng));
-                cones.push(c);
-            }
-            let out = crate::sensing::inscription::poses_from_cones(
-                &part,
-                &cones,
-                &Tolerance::angular(sigma),
-            )
-            .map_err(internal)?;
-            poses += out.len();
-            hits += usize::from(out.iter().any(|c| c.contains(&truth)));
-            let size = part.radius_about_centroid();
-            let nearest = out.iter().min_by(|a, b| {
-                let d = |c: &crate::sensing::inscription::PoseCandidate| {
-                    angle_diff(c.pose.theta, truth.theta).abs()
-                        + (c.pose.x - truth.x).hypot(c.pose.y - truth.y) / size
-                };
-                d(a).total_cmp(&d(b))
-            });
-            if let Some(c) = nearest {
-                found += 1;
-                eth.push(angle_diff(c.pose.theta, truth.theta).abs().to_degrees());
-                exy.push((c.pose.x - truth.x).hypot(c.pose.y - truth.y) / size);
-                tth.push(c.tolerance.theta.to_degrees());
-            }
+    let levels = [0.01f64, 0.1, 0.5];
+    let normals = levels
+        .iter()
+        .map(|deg| Normal::new(0.0, deg.to_radians()).map_err(internal))
+        .collect::<Result<Vec<_>, _>>()?;
+    // Each trial: whether a returned pose's tolerance box holds the truth, how many poses were
+    // returned, and the errors (θ in degrees, position over the part's size) and θ tolerance of
+    // the one nearest the truth.
+    type Outcome = (bool, usize, Option<(f64, f64, f64)>);
+    let outs = parallel::trials_by_row(&[trials; 3], |row_id, t| -> Result<Outcome, _> {
+        let sigma = levels[row_id].to_radians();
+        let normal = normals[row_id];
+        let mut rng = rng_for(p, 300 + row_id as u64, t);
+        let src = sources[t % sources.len()];
+        let part = src.polygon(&mut rng);
+        let truth = random_pose(&mut rng, 3.0);
+        let mut cones = Vec::new();
+        while cones.len() < 2 {
+            let s = truth.apply(&src.site(&mut rng, ratio));
+            let Some(mut c) = cone_of(&part, &truth, &s) else {
+                continue;
+            };
+            c.left = turn(&c.left, normal.sample(&mut rng));
+            c.right = turn(&c.right, normal.sample(&mut rng));
+            cones.push(c);
         }
+        let out = crate::sensing::inscription::poses_from_cones(
+            &part,
+            &cones,
+            &Tolerance::angular(sigma),
+        )
+        .map_err(internal)?;
+        let hit = out.iter().any(|c| c.contains(&truth));
+        let size = part.radius_about_centroid();
+        let nearest = out.iter().min_by(|a, b| {
+            let d = |c: &crate::sensing::inscription::PoseCandidate| {
+                angle_diff(c.pose.theta, truth.theta).abs()
+                    + (c.pose.x - truth.x).hypot(c.pose.y - truth.y) / size
+            };
+            d(a).total_cmp(&d(b))
+        });
+        let errors = nearest.map(|c| {
+            (
+                angle_diff(c.pose.theta, truth.theta).abs().to_degrees(),
+                (c.pose.x - truth.x).hypot(c.pose.y - truth.y) / size,
+                c.tolerance.theta.to_degrees(),
+            )
+        });
+        Ok((hit, out.len(), errors))
+    })?;
+    for (deg, row) in levels.into_iter().zip(outs) {
+        let hits = row.iter().filter(|o| o.0).count();
+        let poses: usize = row.iter().map(|o| o.1).sum();
+        let nearest: Vec<(f64, f64, f64)> = row.iter().filter_map(|o| o.2).collect();
+        let found = nearest.len();
+        let mut eth: Vec<f64> = nearest.iter().map(|e| e.0).collect();
+        let mut exy: Vec<f64> = nearest.iter().map(|e| e.1).collect();
+        let mut tth: Vec<f64> = nearest.iter().map(|e| e.2).collect();
         let q = |v: &mut Vec<f64>, f: f64| {
             v.sort_by(f64::total_cmp);
             if v.is_empty() {

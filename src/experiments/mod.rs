@@ -25,6 +25,22 @@ pub struct ExperimentParams {
     pub site_ratio: Option<f64>,
     /// `--part FILE#NAME` or a world file, where an experiment takes parts.
     pub parts_file: Option<std::path::PathBuf>,
+    /// `--exact-budget`: node cap of the exact minimum search a scene (sampling experiments);
+    /// `None` means the experiment's default, 0 skips the search.
+    pub exact_budget: Option<u64>,
+}
+
+impl Default for ExperimentParams {
+    /// Every parameter at the experiment's default, seed 1 (as `tabletop experiment` has it).
+    fn default() -> Self {
+        ExperimentParams {
+            trials: None,
+            seed: 1,
+            site_ratio: None,
+            parts_file: None,
+            exact_budget: None,
+        }
+    }
 }
 
 /// What an experiment produced: rows with the paper's columns, plus notes for people.

@@ -184,6 +184,34 @@ where
     }
 }
 
+/// [`trials`] for a table whose row `r` has `counts[r]` trials: trial `t` of row `r` is flat
+/// trial `counts[0] + … + counts[r−1] + t`, and `f(r, t)` computes it. Returns each row's
+/// outcomes, in trial order.
+pub fn trials_by_row<T, F>(counts: &[usize], f: F) -> Result<Vec<Vec<T>>, ExperimentError>
+where
+    T: Serialize + DeserializeOwned + Send,
+    F: Fn(usize, usize) -> Result<T, ExperimentError> + Sync,
+{
+    // starts[r] is the flat index of row r's first trial; starts[rows] the total.
+    let starts: Vec<usize> = std::iter::once(0)
+        .chain(counts.iter().scan(0, |s, &c| {
+            *s += c;
+            Some(*s)
+        }))
+        .collect();
+    let total = *starts.last().unwrap_or(&0);
+    let flat = trials(total, |j| {
+        // The last row starting at or before j (rows of no trials start where the next does).
+        let r = starts.partition_point(|&s| s <= j) - 1;
+        f(r, j - starts[r])
+    })?;
+    let mut flat = flat.into_iter();
+    Ok(counts
+        .iter()
+        .map(|&c| flat.by_ref().take(c).collect())
+        .collect())
+}
+
 /// `f` over `idx` in parallel; outcomes in the order of `idx`, or the first error in that order.
 fn map_in_order<T: Send>(
     idx: &[usize],
@@ -342,6 +370,7 @@ mod tests {
             seed,
             site_ratio: None,
             parts_file: None,
+            exact_budget: None,
         }
     }
 
@@ -407,6 +436,30 @@ mod tests {
             matches!(e, ExperimentError::Input(ref m) if m.starts_with("a.json: trial 2")),
             "{e}"
         );
+    }
+
+    #[test]
+    fn trials_by_row_hands_each_row_its_own_trials_in_order() {
+        // Rows of no trials at the start, in the middle and at the end.
+        let counts = [0usize, 3, 0, 0, 1, 4, 0];
+        // The oracle: the (row, trial) pairs written out by nested loops.
+        let want: Vec<Vec<(usize, usize)>> = counts
+            .iter()
+            .enumerate()
+            .map(|(r, &c)| (0..c).map(|t| (r, t)).collect())
+            .collect();
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(3)
+            .build()
+            .unwrap();
+        let got = pool
+            .install(|| trials_by_row(&counts, |r, t| Ok((r, t))))
+            .unwrap();
+        assert_eq!(got, want);
+        let none: Vec<Vec<usize>> = trials_by_row(&[], |_, _| Ok(0)).unwrap();
+        assert!(none.is_empty());
+        let empty: Vec<Vec<usize>> = trials_by_row(&[0, 0], |_, _| Ok(0)).unwrap();
+        assert_eq!(empty, vec![Vec::<usize>::new(); 2]);
     }
 
     #[test]

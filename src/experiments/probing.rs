@@ -1,14 +1,15 @@
 //! Experiments of proximity probing (Adler, Panahi, van der Stappen & Goldberg): probe counts of
 //! Algorithm 1 beside its bound 3.5n + k + 2, and of Algorithm 2 beside 2n + 2.
 
-use super::{ExperimentError, ExperimentParams, ExperimentResult, ExperimentSpec};
+use super::{parallel, ExperimentError, ExperimentParams, ExperimentResult, ExperimentSpec};
 use crate::geometry::ConvexPolygon;
 use crate::sensing::probing::{
     acute_angles, identify, probe_bound, reconstruct, Disk, Family, PolygonOracle, ProbeOptions,
 };
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use serde_json::json;
+use serde::{Deserialize, Serialize};
+use serde_json::{json, Value};
 
 /// This area's experiments.
 pub fn experiments() -> Vec<ExperimentSpec> {
@@ -21,123 +22,161 @@ pub fn experiments() -> Vec<ExperimentSpec> {
 
 const NS: [usize; 12] = [3, 4, 5, 6, 8, 10, 15, 20, 30, 50, 100, 200];
 
+/// One row of the table: Algorithm 1 on a family and size, or Algorithm 2 on a set of `m`.
+#[derive(Clone, Copy)]
+enum Case {
+    Reconstruct(Family, usize),
+    Identify(usize),
+}
+
+/// One probing run.
+#[derive(Serialize, Deserialize)]
+struct ProbeRun {
+    /// Vertices of the probed polygon.
+    n: usize,
+    /// Its bound 3.5n + k + 2 (Algorithm 1) or 2n + 2 (Algorithm 2).
+    bound: f64,
+    /// Probes used, or `None` when the run stopped with a typed error.
+    probes: Option<usize>,
+    /// Algorithm 2: neither the answer nor a consistent member was the probed one.
+    wrong: bool,
+}
+
+/// Algorithm 1 on one polygon of `fam` with about `n` vertices, everything drawn from `rng`.
+fn reconstruct_run(rng: &mut ChaCha8Rng, fam: Family, n: usize) -> ProbeRun {
+    let poly = fam.sample(rng, n);
+    let disk = Disk::around(&poly, rng.random_range(0.1..1.0));
+    let opts = ProbeOptions {
+        start_angle: rng.random::<f64>() * std::f64::consts::TAU,
+        max_probes: 8 * poly.len() + 40,
+        ..Default::default()
+    };
+    let k = acute_angles(poly.vertices());
+    let bound = probe_bound(poly.len(), k);
+    let probes = reconstruct(&mut PolygonOracle::new((*poly).clone()), disk, &opts)
+        .ok()
+        .map(|r| r.count());
+    ProbeRun {
+        n: poly.len(),
+        bound,
+        probes,
+        wrong: false,
+    }
+}
+
+/// Algorithm 2 on a random set of `m` disc polygons, one of them placed at a random pose.
+fn identify_run(rng: &mut ChaCha8Rng, m: usize) -> ProbeRun {
+    let set: Vec<ConvexPolygon> = (0..m)
+        .map(|_| {
+            let n = rng.random_range(3..12);
+            Family::Disc.sample(rng, n)
+        })
+        .collect();
+    let pick = rng.random_range(0..m);
+    let pose = crate::geometry::Pose::new(
+        rng.random_range(-5.0..5.0),
+        rng.random_range(-5.0..5.0),
+        rng.random::<f64>() * std::f64::consts::TAU,
+    );
+    let placed = set[pick].transformed(&pose);
+    let disk = Disk::around(&placed, rng.random_range(0.2..1.0));
+    let opts = ProbeOptions {
+        start_angle: rng.random::<f64>() * std::f64::consts::TAU,
+        max_probes: 200,
+        ..Default::default()
+    };
+    let id = identify(
+        &mut PolygonOracle::new((*placed).clone()),
+        disk,
+        &set,
+        false,
+        &opts,
+    )
+    .ok();
+    let n = set[pick].len();
+    ProbeRun {
+        n,
+        bound: 2.0 * n as f64 + 2.0,
+        probes: id.as_ref().map(|id| id.count()),
+        wrong: id
+            .is_some_and(|id| id.index != pick && !id.consistent.iter().any(|(i, _)| *i == pick)),
+    }
+}
+
+/// min, mean and max probes of the runs that answered, and how many went over their bound.
+fn summary(runs: &[ProbeRun]) -> (Value, Value, Value, usize) {
+    let counts: Vec<usize> = runs.iter().filter_map(|r| r.probes).collect();
+    let over = runs
+        .iter()
+        .filter(|r| r.probes.is_some_and(|c| c as f64 > r.bound))
+        .count();
+    if counts.is_empty() {
+        return (Value::Null, Value::Null, Value::Null, over);
+    }
+    (
+        json!(counts.iter().min()),
+        json!(counts.iter().sum::<usize>() as f64 / counts.len() as f64),
+        json!(counts.iter().max()),
+        over,
+    )
+}
+
 fn run(p: &ExperimentParams) -> Result<ExperimentResult, ExperimentError> {
     let trials = p.trials.unwrap_or(20);
     if trials == 0 {
         return Err(ExperimentError::Input("--trials must be at least 1".into()));
     }
-    let mut rng = ChaCha8Rng::seed_from_u64(p.seed);
+    let mut cases: Vec<Case> = Family::ALL
+        .into_iter()
+        .flat_map(|fam| NS.iter().map(move |&n| Case::Reconstruct(fam, n)))
+        .filter(|c| !matches!(c, Case::Reconstruct(Family::Thin, n) if *n > 3))
+        .collect();
+    cases.extend([2usize, 5, 10, 20, 50].map(Case::Identify));
+    // Run `t` of row `r` is trial `r · trials + t`, drawn from its own stream.
+    let runs: Vec<ProbeRun> = parallel::trials(cases.len() * trials, |j| {
+        let (r, t) = (j / trials, j % trials);
+        let mut rng =
+            ChaCha8Rng::seed_from_u64(parallel::trial_seed(p.seed, &[r as u64, t as u64]));
+        Ok(match cases[r] {
+            Case::Reconstruct(fam, n) => reconstruct_run(&mut rng, fam, n),
+            Case::Identify(m) => identify_run(&mut rng, m),
+        })
+    })?;
     let mut rows = Vec::new();
-    for fam in Family::ALL {
-        for &n in &NS {
-            if fam == Family::Thin && n > 3 {
-                continue;
+    for (case, mine) in cases.iter().zip(runs.chunks(trials)) {
+        let (min, mean, max, over) = summary(mine);
+        let fails = mine.iter().filter(|r| r.probes.is_none()).count();
+        match *case {
+            Case::Reconstruct(fam, _) => {
+                let mean_n = mine.iter().map(|r| r.n).sum::<usize>() as f64 / trials as f64;
+                rows.push(json!({
+                    "algorithm": "1",
+                    "family": fam.name(),
+                    "n": mean_n,
+                    "trials": trials,
+                    "failed": fails,
+                    "min": min,
+                    "mean": mean,
+                    "max": max,
+                    "bound": mine.iter().map(|r| r.bound).fold(0.0f64, f64::max),
+                    "over_bound": over,
+                    "lower_bound_2n": 2.0 * mean_n,
+                }));
             }
-            let (mut lo, mut hi, mut sum, mut ok, mut fails, mut over) =
-                (usize::MAX, 0usize, 0usize, 0usize, 0usize, 0usize);
-            let mut bound: f64 = 0.0;
-            let mut nsum = 0usize;
-            for _ in 0..trials {
-                let poly = fam.sample(&mut rng, n);
-                let disk = Disk::around(&poly, rng.random_range(0.1..1.0));
-                let opts = ProbeOptions {
-                    start_angle: rng.random::<f64>() * std::f64::consts::TAU,
-                    max_probes: 8 * poly.len() + 40,
-                    ..Default::default()
-                };
-                let k = acute_angles(poly.vertices());
-                let b = probe_bound(poly.len(), k);
-                bound = bound.max(b);
-                nsum += poly.len();
-                match reconstruct(&mut PolygonOracle::new((*poly).clone()), disk, &opts) {
-                    Ok(r) => {
-                        let c = r.count();
-                        ok += 1;
-                        lo = lo.min(c);
-                        hi = hi.max(c);
-                        sum += c;
-                        if c as f64 > b {
-                            over += 1;
-                        }
-                    }
-                    Err(_) => fails += 1,
-                }
-            }
-            let mean_n = nsum as f64 / trials as f64;
-            rows.push(json!({
-                "algorithm": "1",
-                "family": fam.name(),
-                "n": mean_n,
+            Case::Identify(m) => rows.push(json!({
+                "algorithm": "2",
+                "family": format!("|Γ| = {m}"),
+                "n": "3..11",
                 "trials": trials,
                 "failed": fails,
-                "min": if ok > 0 { json!(lo) } else { json!(null) },
-                "mean": if ok > 0 { json!(sum as f64 / ok as f64) } else { json!(null) },
-                "max": if ok > 0 { json!(hi) } else { json!(null) },
-                "bound": bound,
+                "min": min,
+                "mean": mean,
+                "max": max,
+                "bound": "2n + 2",
                 "over_bound": over,
-                "lower_bound_2n": 2.0 * mean_n,
-            }));
+                "wrong": mine.iter().filter(|r| r.wrong).count(),
+            })),
         }
-    }
-    for &m in &[2usize, 5, 10, 20, 50] {
-        let (mut lo, mut hi, mut sum, mut ok, mut fails, mut over, mut wrong) =
-            (usize::MAX, 0usize, 0usize, 0usize, 0usize, 0usize, 0usize);
-        for _ in 0..trials {
-            let set: Vec<ConvexPolygon> = (0..m)
-                .map(|_| {
-                    let n = rng.random_range(3..12);
-                    Family::Disc.sample(&mut rng, n)
-                })
-                .collect();
-            let pick = rng.random_range(0..m);
-            let pose = crate::geometry::Pose::new(
-                rng.random_range(-5.0..5.0),
-                rng.random_range(-5.0..5.0),
-                rng.random::<f64>() * std::f64::consts::TAU,
-            );
-            let placed = set[pick].transformed(&pose);
-            let disk = Disk::around(&placed, rng.random_range(0.2..1.0));
-            let opts = ProbeOptions {
-                start_angle: rng.random::<f64>() * std::f64::consts::TAU,
-                max_probes: 200,
-                ..Default::default()
-            };
-            match identify(
-                &mut PolygonOracle::new((*placed).clone()),
-                disk,
-                &set,
-                false,
-                &opts,
-            ) {
-                Ok(id) => {
-                    let c = id.count();
-                    if id.index != pick && !id.consistent.iter().any(|(i, _)| *i == pick) {
-                        wrong += 1;
-                    }
-                    ok += 1;
-                    lo = lo.min(c);
-                    hi = hi.max(c);
-                    sum += c;
-                    if c as f64 > 2.0 * set[pick].len() as f64 + 2.0 {
-                        over += 1;
-                    }
-                }
-                Err(_) => fails += 1,
-            }
-        }
-        rows.push(json!({
-            "algorithm": "2",
-            "family": format!("|Γ| = {m}"),
-            "n": "3..11",
-            "trials": trials,
-            "failed": fails,
-            "min": if ok > 0 { json!(lo) } else { json!(null) },
-            "mean": if ok > 0 { json!(sum as f64 / ok as f64) } else { json!(null) },
-            "max": if ok > 0 { json!(hi) } else { json!(null) },
-            "bound": "2n + 2",
-            "over_bound": over,
-            "wrong": wrong,
-        }));
     }
     Ok(ExperimentResult {
         rows,

@@ -6,7 +6,7 @@
 //! the sparse tests (Table 4) and 250 in the dense ones (Table 5). Sample points keep a clearance
 //! of 0.5 units from every boundary (the paper dropped regions below an unstated area instead).
 
-use super::{ExperimentError, ExperimentParams, ExperimentResult, ExperimentSpec};
+use super::{parallel, ExperimentError, ExperimentParams, ExperimentResult, ExperimentSpec};
 use crate::geometry::Polygon;
 use crate::sensing::sampling::scenes::{
     diameter, scaled_to_perimeter, uniform_pose_in_square, LineArrangement,
@@ -41,7 +41,7 @@ pub fn experiments() -> Vec<ExperimentSpec> {
 const SIDE: f64 = 1000.0;
 /// Clearance of every sample point (world units).
 const CLEARANCE: f64 = 0.5;
-/// Node budget of the exact minimum.
+/// Default node budget of the exact minimum a scene (`--exact-budget`).
 const EXACT_BUDGET: u64 = 300_000;
 
 /// One test group of a table: how the polygons are drawn, and the paper's rows.
@@ -171,102 +171,114 @@ fn number(mean: f64, trials: usize) -> Value {
     }
 }
 
-/// One row's measurements over its scenes.
-#[derive(Default)]
-struct RowStats {
-    regions: f64,
-    points: f64,
-    /// Scenes where the exact minimum was computed, with greedy and exact sizes.
-    exact: Vec<(usize, usize)>,
-}
+/// One scene's outcome: its regions, the greedy plan's points and the exact minimum where the
+/// search finished within its node cap.
+type SceneOutcome = (usize, usize, Option<usize>);
 
-fn measure_row(
-    rng: &mut ChaCha8Rng,
+/// Draws one scene of `n` polygons for group `g` from `seed` and plans its sample points,
+/// checking the greedy against the exact minimum where that finished (§3.4: within
+/// ln⌊n²/4⌋ + 1 < 2 ln n of it). A `budget` of 0 skips the exact search.
+fn scene_trial(
     lines: &LineArrangement,
     g: &Group,
     single: &Polygon,
     n: usize,
-    trials: usize,
+    seed: u64,
     budget: u64,
-) -> Result<RowStats, ExperimentError> {
-    let mut st = RowStats::default();
-    for _ in 0..trials {
-        let polys = scene(rng, lines, g, single, n);
-        let opts = SamplingOptions {
-            clearance: CLEARANCE,
-            exact_budget: Some(budget),
-            ..Default::default()
-        };
-        let r = plan_sampling(&polys, &opts)
-            .map_err(|e| ExperimentError::Internal(format!("group {} n = {n}: {e}", g.label)))?;
-        st.regions += r.regions as f64;
-        let greedy = r.plan.points.len();
-        st.points += greedy as f64;
-        if let Some(m) = r.exact_minimum {
-            // §3.4: the greedy is within ln⌊n²/4⌋ + 1 < 2 ln n of the minimum.
-            let bound = ((n * n / 4) as f64).ln() + 1.0;
-            if greedy < m || greedy as f64 > bound * m as f64 {
-                return Err(ExperimentError::Internal(format!(
-                    "group {} n = {n}: greedy {greedy} against exact minimum {m} breaks the                      ratio bound {bound:.3}",
-                    g.label
-                )));
-            }
-            st.exact.push((greedy, m));
+) -> Result<SceneOutcome, ExperimentError> {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let polys = scene(&mut rng, lines, g, single, n);
+    let opts = SamplingOptions {
+        clearance: CLEARANCE,
+        exact_budget: (budget > 0).then_some(budget),
+        ..Default::default()
+    };
+    let r = plan_sampling(&polys, &opts)
+        .map_err(|e| ExperimentError::Internal(format!("group {} n = {n}: {e}", g.label)))?;
+    let greedy = r.plan.points.len();
+    if let Some(m) = r.exact_minimum {
+        let bound = ((n * n / 4) as f64).ln() + 1.0;
+        if greedy < m || greedy as f64 > bound * m as f64 {
+            return Err(ExperimentError::Internal(format!(
+                "group {} n = {n}: greedy {greedy} against exact minimum {m} breaks the \
+                 ratio bound {bound:.3}",
+                g.label
+            )));
         }
     }
-    Ok(st)
+    Ok((r.regions, greedy, r.exact_minimum))
 }
 
-fn run_groups(
-    p: &ExperimentParams,
-    groups: &[Group],
-    budget: u64,
-) -> Result<ExperimentResult, ExperimentError> {
+fn run_groups(p: &ExperimentParams, groups: &[Group]) -> Result<ExperimentResult, ExperimentError> {
+    let budget = p.exact_budget.unwrap_or(EXACT_BUDGET);
     let trials = p.trials.unwrap_or(1).max(1);
+    // The arrangement and the single polygon are the experiment's fixed material, drawn from
+    // the seed itself; every scene then comes from its own stream.
     let mut rng = ChaCha8Rng::seed_from_u64(p.seed);
     let lines = LineArrangement::random(&mut rng, 100);
     let single = single_polygon(&mut rng, &lines, 5.0 * SIDE / 8.0);
+    // Row `r` (group `gi`, its row `ri`, `n` polygons and the paper's two numbers).
+    let table: Vec<(usize, usize, usize, usize, usize)> = groups
+        .iter()
+        .enumerate()
+        .flat_map(|(gi, g)| {
+            g.paper
+                .iter()
+                .enumerate()
+                .map(move |(ri, &(n, pr, pp))| (gi, ri, n, pr, pp))
+        })
+        .collect();
+    // Scene `t` of row `r` is trial `r · trials + t`.
+    let outs: Vec<SceneOutcome> = parallel::trials(table.len() * trials, |j| {
+        let (r, t) = (j / trials, j % trials);
+        let (gi, ri, n, _, _) = table[r];
+        let seed = parallel::trial_seed(p.seed, &[gi as u64, ri as u64, t as u64]);
+        scene_trial(&lines, &groups[gi], &single, n, seed, budget)
+    })?;
     let mut rows = Vec::new();
     let mut notes = vec![format!(
         "means over {trials} scene(s) a row; clearance {CLEARANCE} units; exact minimum by branch \
-         and bound (cap {budget} nodes a scene): `exact computed` counts the scenes where it \
+         and bound (cap {budget} nodes a scene, `--exact-budget`; 0 skips it): `exact computed` counts the scenes where it \
          finished, `exact minimum` is its mean over those scenes (null if none) and \
          `greedy/exact` the largest ratio among them; paper columns from the paper's table"
     )];
     let mut worst: Option<(f64, &str, usize)> = None;
     let (mut computed, mut total) = (0, 0);
-    for g in groups {
-        for &(n, paper_regions, paper_points) in g.paper {
-            let st = measure_row(&mut rng, &lines, g, &single, n, trials, budget)?;
-            let t = trials as f64;
-            let k = st.exact.len();
-            computed += k;
-            total += trials;
-            let ratio = st
-                .exact
-                .iter()
-                .map(|&(gr, m)| gr as f64 / m as f64)
-                .fold(None, |a: Option<f64>, r| Some(a.map_or(r, |a| a.max(r))));
-            if let Some(r) = ratio {
-                if worst.is_none_or(|w| r > w.0) {
-                    worst = Some((r, g.label, n));
-                }
+    for (r, &(gi, _, n, paper_regions, paper_points)) in table.iter().enumerate() {
+        let g = &groups[gi];
+        let mine = &outs[r * trials..(r + 1) * trials];
+        let exact: Vec<(usize, usize)> = mine
+            .iter()
+            .filter_map(|&(_, greedy, m)| m.map(|m| (greedy, m)))
+            .collect();
+        let t = trials as f64;
+        let k = exact.len();
+        computed += k;
+        total += trials;
+        let ratio = exact
+            .iter()
+            .map(|&(gr, m)| gr as f64 / m as f64)
+            .fold(None, |a: Option<f64>, r| Some(a.map_or(r, |a| a.max(r))));
+        if let Some(r) = ratio {
+            if worst.is_none_or(|w| r > w.0) {
+                worst = Some((r, g.label, n));
             }
-            let exact_mean =
-                (k > 0).then(|| st.exact.iter().map(|e| e.1 as f64).sum::<f64>() / k as f64);
-            rows.push(json!({
-                "group": g.label,
-                "polys": n,
-                "regions": number(st.regions / t, trials),
-                "sampling points": number(st.points / t, trials),
-                "lower bound": ceil_log2(n),
-                "exact minimum": exact_mean.map(|m| number(m, k)),
-                "exact computed": format!("{k}/{trials}"),
-                "greedy/exact": ratio.map(|r| (r * 1000.0).round() / 1000.0),
-                "paper regions": paper_regions,
-                "paper sampling points": paper_points,
-            }));
         }
+        let regions: usize = mine.iter().map(|o| o.0).sum();
+        let points: usize = mine.iter().map(|o| o.1).sum();
+        let exact_mean = (k > 0).then(|| exact.iter().map(|e| e.1 as f64).sum::<f64>() / k as f64);
+        rows.push(json!({
+            "group": g.label,
+            "polys": n,
+            "regions": number(regions as f64 / t, trials),
+            "sampling points": number(points as f64 / t, trials),
+            "lower bound": ceil_log2(n),
+            "exact minimum": exact_mean.map(|m| number(m, k)),
+            "exact computed": format!("{k}/{trials}"),
+            "greedy/exact": ratio.map(|r| (r * 1000.0).round() / 1000.0),
+            "paper regions": paper_regions,
+            "paper sampling points": paper_points,
+        }));
     }
     notes.push(format!(
         "exact minimum computed in {computed} of {total} scenes"
@@ -280,38 +292,50 @@ fn run_groups(
 }
 
 fn sparse(p: &ExperimentParams) -> Result<ExperimentResult, ExperimentError> {
-    run_groups(p, &TABLE4, EXACT_BUDGET)
+    run_groups(p, &TABLE4)
 }
 
 fn dense(p: &ExperimentParams) -> Result<ExperimentResult, ExperimentError> {
-    run_groups(p, &TABLE5, EXACT_BUDGET)
+    run_groups(p, &TABLE5)
 }
 
+/// A Fig. 8 construction: its `n` polygons.
+type Construction = fn(usize) -> Vec<Polygon>;
+
 fn fig8(_p: &ExperimentParams) -> Result<ExperimentResult, ExperimentError> {
-    let mut rows = Vec::new();
-    for (label, build, max_n) in [
-        ("a", fig8_lower as fn(usize) -> Vec<Polygon>, 32usize),
-        ("b", fig8_upper as fn(usize) -> Vec<Polygon>, 16usize),
-    ] {
-        for n in 2..=max_n {
-            let polys = build(n);
-            let opts = SamplingOptions {
-                exact_budget: Some(1 << 22),
-                ..Default::default()
-            };
-            let r = plan_sampling(&polys, &opts)
-                .map_err(|e| ExperimentError::Internal(format!("Fig. 8({label}) n = {n}: {e}")))?;
-            rows.push(json!({
+    // One construction and size a trial (no randomness: the same on every shard).
+    let cases: Vec<(&str, Construction, usize)> = [
+        ("a", fig8_lower as Construction, 32usize),
+        ("b", fig8_upper as Construction, 16usize),
+    ]
+    .into_iter()
+    .flat_map(|(label, build, max_n)| (2..=max_n).map(move |n| (label, build, n)))
+    .collect();
+    let outs: Vec<(usize, usize, Option<usize>)> = parallel::trials(cases.len(), |j| {
+        let (label, build, n) = cases[j];
+        let opts = SamplingOptions {
+            exact_budget: Some(1 << 22),
+            ..Default::default()
+        };
+        let r = plan_sampling(&build(n), &opts)
+            .map_err(|e| ExperimentError::Internal(format!("Fig. 8({label}) n = {n}: {e}")))?;
+        Ok((r.regions, r.plan.points.len(), r.exact_minimum))
+    })?;
+    let rows = cases
+        .iter()
+        .zip(outs)
+        .map(|(&(label, _, n), (regions, greedy, exact))| {
+            json!({
                 "construction": label,
                 "polys": n,
-                "regions": r.regions,
+                "regions": regions,
                 "lower bound": ceil_log2(n),
                 "upper bound": n - 1,
-                "greedy": r.plan.points.len(),
-                "exact minimum": r.exact_minimum,
-            }));
-        }
-    }
+                "greedy": greedy,
+                "exact minimum": exact,
+            })
+        })
+        .collect();
     Ok(ExperimentResult {
         rows,
         notes: vec!["(a) should reach ⌈log₂ n⌉ and (b) n − 1 exactly (Lemma 1 is tight)".into()],
@@ -332,9 +356,11 @@ mod tests {
         let single = single_polygon(&mut rng, &lines, 5.0 * SIDE / 8.0);
         let g = &TABLE5[1];
         for n in [20, 25] {
-            let st = measure_row(&mut rng, &lines, g, &single, n, 3, EXACT_BUDGET).unwrap();
-            assert_eq!(st.exact.len(), 3, "n = {n}: exact minimum not computed");
-            for &(greedy, exact) in &st.exact {
+            for t in 0..3 {
+                let seed = parallel::trial_seed(11, &[1, n as u64, t]);
+                let (_, greedy, exact) =
+                    scene_trial(&lines, g, &single, n, seed, EXACT_BUDGET).unwrap();
+                let exact = exact.unwrap_or_else(|| panic!("n = {n}: exact minimum not computed"));
                 assert!(exact >= ceil_log2(n) && exact < n, "n = {n}: {exact}");
                 assert!(greedy >= exact, "n = {n}: greedy {greedy} < exact {exact}");
                 assert!(
