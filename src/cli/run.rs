@@ -5,7 +5,6 @@ use super::{CliError, Globals, Outcome};
 use crate::experiments::parallel::Shard;
 use crate::scenario::{self, RunError, RunOptions, RunReport};
 use clap::Args;
-use rayon::prelude::*;
 use serde_json::{json, Value};
 use std::path::PathBuf;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -95,27 +94,44 @@ pub fn run(a: &RunArgs, g: &Globals) -> Result<Outcome, CliError> {
     };
     let shard = a.shard.unwrap_or_else(Shard::whole);
     let mine = shard.slice(scenarios.len());
-    // Scenarios run in parallel; reports come back in file order. One that has not started when
-    // SIGINT arrives does not start.
-    let runs: Vec<Option<Result<RunReport, CliError>>> = a.jobs.pool()?.install(|| {
-        mine.par_iter()
-            .map(|&i| {
-                let sc = &scenarios[i];
-                if INTERRUPTED.load(Ordering::SeqCst) {
-                    return None;
+    // Scenarios run in parallel; reports come back in file order. Each thread takes the next
+    // file from one queue, so scenarios start in file order and the progress lines read as a
+    // serial run's, whatever the thread count. One that has not started when SIGINT arrives
+    // does not start.
+    type Slot = Option<Result<RunReport, CliError>>;
+    let slots: Vec<std::sync::Mutex<Slot>> = mine.iter().map(|_| Default::default()).collect();
+    let queue = std::sync::Mutex::new(0usize);
+    let take = || -> Option<usize> {
+        let mut next = queue.lock().unwrap_or_else(|e| e.into_inner());
+        if *next >= mine.len() || INTERRUPTED.load(Ordering::SeqCst) {
+            return None;
+        }
+        let k = *next;
+        *next += 1;
+        if !g.quiet && !g.json {
+            eprintln!("running {} ...", scenarios[mine[k]].name);
+        }
+        Some(k)
+    };
+    let pool = a.jobs.pool()?;
+    pool.scope(|s| {
+        for _ in 0..pool.current_num_threads().min(mine.len()) {
+            s.spawn(|_| {
+                while let Some(k) = take() {
+                    let r = scenario::run_scenario(&scenarios[mine[k]], &opts, Some(&INTERRUPTED))
+                        .map_err(|e| match e {
+                            RunError::Input { .. } => CliError::Input(e.to_string()),
+                            RunError::Log(e) => CliError::Internal(e.to_string()),
+                        });
+                    *slots[k].lock().unwrap_or_else(|e| e.into_inner()) = Some(r);
                 }
-                if !g.quiet && !g.json {
-                    eprintln!("running {} ...", sc.name);
-                }
-                Some(
-                    scenario::run_scenario(sc, &opts, Some(&INTERRUPTED)).map_err(|e| match e {
-                        RunError::Input { .. } => CliError::Input(e.to_string()),
-                        RunError::Log(e) => CliError::Internal(e.to_string()),
-                    }),
-                )
-            })
-            .collect()
+            });
+        }
     });
+    let runs: Vec<Slot> = slots
+        .into_iter()
+        .map(|m| m.into_inner().unwrap_or_else(|e| e.into_inner()))
+        .collect();
     let (mut reports, mut ran) = (Vec::new(), Vec::new());
     let mut interrupted = false;
     for (r, &i) in runs.into_iter().zip(&mine) {
