@@ -87,7 +87,7 @@ fn sequential() -> &'static [Run] {
 }
 
 /// The first difference between two decoded logs of scenario `name`, if any.
-fn difference(name: &str, a: &[DecodedMessage], b: &[DecodedMessage]) -> Option<String> {
+pub(super) fn difference(name: &str, a: &[DecodedMessage], b: &[DecodedMessage]) -> Option<String> {
     if let Some((i, (x, y))) = a.iter().zip(b).enumerate().find(|(_, (x, y))| x != y) {
         return Some(format!("{name}: message {i} differs:\n  {x:?}\n  {y:?}"));
     }

@@ -47,6 +47,12 @@ fn merge(files: &[PathBuf], json: bool) -> Output {
 /// The unsharded output (on two threads and on one), and the merge of `n` shards (each on one
 /// thread), agree byte for byte, JSON and text, exit code too.
 fn assert_merge_is_unsharded(tag: &str, args: &[&str], n: usize) {
+    assert_merge_is_unsharded_with(tag, args, n, true)
+}
+
+/// [`assert_merge_is_unsharded`], where `text` also compares the merged text with an
+/// unsharded text run (left out for the slowest sweeps, whose text comes from the same rows).
+fn assert_merge_is_unsharded_with(tag: &str, args: &[&str], n: usize, text: bool) {
     let dir = scratch(&format!("shard-{tag}"));
     let with = |extra: &[&str]| {
         let mut a = args.to_vec();
@@ -63,6 +69,12 @@ fn assert_merge_is_unsharded(tag: &str, args: &[&str], n: usize) {
     );
     let doc: serde_json::Value = serde_json::from_slice(&whole.stdout).unwrap();
     assert!(doc.get("shard").is_none());
+    let rows = doc.get("rows").or(doc.get("scenarios"));
+    assert!(
+        rows.and_then(|r| r.as_array())
+            .is_some_and(|r| !r.is_empty()),
+        "{tag}: nothing to compare: {doc}"
+    );
     let files = shards(&dir, tag, args, n);
     let merged = merge(&files, true);
     assert_eq!(
@@ -76,6 +88,9 @@ fn assert_merge_is_unsharded(tag: &str, args: &[&str], n: usize) {
         String::from_utf8_lossy(&whole.stdout),
         "{tag}: merged shards differ from the unsharded output"
     );
+    if !text {
+        return;
+    }
     let text = with(&[]);
     assert_eq!(
         String::from_utf8_lossy(&merge(&files, false).stdout),
@@ -84,10 +99,27 @@ fn assert_merge_is_unsharded(tag: &str, args: &[&str], n: usize) {
     );
 }
 
-#[test]
-fn merged_shards_of_feeding_sweeps_equal_the_unsharded_experiment() {
-    assert_merge_is_unsharded(
-        "stable-counts",
+/// One experiment sweep of the merge tests: its arguments (small trial counts, so that each
+/// takes seconds), how many shards, and whether the text output is compared too (left out for
+/// the slowest sweeps, whose text comes from the same rows).
+struct Sweep {
+    args: &'static [&'static str],
+    shards: usize,
+    text: bool,
+}
+
+const fn sweep(args: &'static [&'static str], shards: usize) -> Sweep {
+    Sweep {
+        args,
+        shards,
+        text: true,
+    }
+}
+
+/// Every experiment of `experiment list` appears here at least once (checked by
+/// `every_listed_experiment_has_a_merge_test_and_accepts_a_shard`).
+const SWEEPS: &[Sweep] = &[
+    sweep(
         &[
             "experiment",
             "feeding-stable-counts",
@@ -97,10 +129,9 @@ fn merged_shards_of_feeding_sweeps_equal_the_unsharded_experiment() {
             "4",
         ],
         3,
-    );
-    // More shards than some sources have trials; one shard holds one trial of each source.
-    assert_merge_is_unsharded(
-        "corner",
+    ),
+    // More shards than some parts have trials: a shard holds one drop of some parts, none of others.
+    sweep(
         &[
             "experiment",
             "feeding-corner",
@@ -110,13 +141,68 @@ fn merged_shards_of_feeding_sweeps_equal_the_unsharded_experiment() {
             "2",
         ],
         4,
-    );
-}
-
-#[test]
-fn merged_shards_of_caging_transport_equal_the_unsharded_experiment() {
-    assert_merge_is_unsharded(
-        "transport",
+    ),
+    Sweep {
+        args: &["experiment", "feeding-fence-design", "--trials", "1"],
+        shards: 3,
+        text: false,
+    },
+    Sweep {
+        args: &["experiment", "feeding-fence-friction", "--trials", "1"],
+        shards: 3,
+        text: false,
+    },
+    sweep(
+        &["experiment", "inscription-halfplanes", "--trials", "7"],
+        3,
+    ),
+    sweep(&["experiment", "inscription-two-cones", "--trials", "7"], 3),
+    sweep(
+        &[
+            "experiment",
+            "inscription-two-cones",
+            "--trials",
+            "4",
+            "--site-ratio",
+            "5",
+        ],
+        3,
+    ),
+    sweep(
+        &["experiment", "inscription-many-cones", "--trials", "7"],
+        3,
+    ),
+    sweep(&["experiment", "inscription-shape", "--trials", "7"], 3),
+    sweep(&["experiment", "inscription-noise", "--trials", "7"], 3),
+    // Without the exact search; and with a small cap that some dense scenes finish under, so
+    // that the exact columns carry numbers (checked below); Fig. 8 has no randomness at all.
+    sweep(
+        &[
+            "experiment",
+            "sampling-sparse",
+            "--trials",
+            "1",
+            "--exact-budget",
+            "0",
+        ],
+        3,
+    ),
+    sweep(DENSE, 3),
+    sweep(&["experiment", "sampling-fig8"], 3),
+    sweep(&["experiment", "probing", "--trials", "2"], 3),
+    sweep(&["experiment", "coverage-diameter", "--trials", "2"], 3),
+    sweep(
+        &[
+            "experiment",
+            "cage-formation",
+            "--trials",
+            "2",
+            "--seed",
+            "5",
+        ],
+        3,
+    ),
+    sweep(
         &[
             "experiment",
             "caging-transport",
@@ -126,7 +212,130 @@ fn merged_shards_of_caging_transport_equal_the_unsharded_experiment() {
             "tests/fixtures/two_parts.toml",
         ],
         2,
+    ),
+];
+
+const DENSE: &[&str] = &[
+    "experiment",
+    "sampling-dense",
+    "--trials",
+    "1",
+    "--exact-budget",
+    "1000",
+    "--seed",
+    "2",
+];
+
+/// The merge test of every sweep whose experiment name starts with `prefix`.
+fn assert_sweeps_merge(prefix: &str) {
+    let mine: Vec<&Sweep> = SWEEPS
+        .iter()
+        .filter(|s| s.args[1].starts_with(prefix))
+        .collect();
+    assert!(!mine.is_empty(), "no sweep named {prefix}*");
+    for (i, s) in mine.into_iter().enumerate() {
+        let tag = format!("{}-{i}", s.args[1]);
+        assert_merge_is_unsharded_with(&tag, s.args, s.shards, s.text);
+    }
+}
+
+#[test]
+fn merged_shards_of_feeding_sweeps_equal_the_unsharded_experiment() {
+    assert_sweeps_merge("feeding-");
+}
+
+#[test]
+fn merged_shards_of_inscription_sweeps_equal_the_unsharded_experiment() {
+    assert_sweeps_merge("inscription-");
+}
+
+#[test]
+fn merged_shards_of_sampling_sweeps_equal_the_unsharded_experiment() {
+    assert_sweeps_merge("sampling-");
+    let doc = super::json_of(&tabletop(&[DENSE, &["--json"][..]].concat()));
+    assert!(
+        doc["rows"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .any(|r| r["exact computed"] == "1/1"),
+        "no dense scene finished its exact search: {doc}"
     );
+}
+
+#[test]
+fn merged_shards_of_probing_and_caging_sweeps_equal_the_unsharded_experiment() {
+    for prefix in ["probing", "coverage-", "cage-", "caging-"] {
+        assert_sweeps_merge(prefix);
+    }
+}
+
+/// Every experiment that `experiment list` names has a merge test in [`SWEEPS`] and splits into
+/// shards; a new experiment fails here until it is added.
+#[test]
+fn every_listed_experiment_has_a_merge_test_and_accepts_a_shard() {
+    let list = super::json_of(&tabletop(&["experiment", "list", "--json"]));
+    let names: Vec<&str> = list["rows"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| r["name"].as_str().unwrap())
+        .collect();
+    assert!(names.len() >= 16, "{names:?}");
+    for name in names {
+        let sweep = SWEEPS
+            .iter()
+            .find(|s| s.args[1] == name)
+            .unwrap_or_else(|| panic!("experiment `{name}` has no entry in SWEEPS"));
+        // Far more shards than trials: the first holds at most a trial or two.
+        let mut a = sweep.args.to_vec();
+        a.extend(["--shard", "1/1000", "--json"]);
+        let out = tabletop(&a);
+        ok(&out, name);
+        let doc = super::json_of(&out);
+        assert_eq!(doc["shard"]["index"], 1, "{name}: {doc}");
+        let total = doc["shard"]["trials"].as_u64().unwrap();
+        let held = doc["shard"]["records"].as_array().unwrap().len() as u64;
+        assert!(total >= 1, "{name}: {doc}");
+        assert_eq!(held, total.div_ceil(1000), "{name}: {doc}");
+    }
+}
+
+#[test]
+fn a_run_on_two_threads_prints_and_logs_what_a_serial_run_does() {
+    let dir = scratch("run-jobs");
+    let logs = dir.to_str().unwrap();
+    let run = |jobs: &str| {
+        let out = tabletop(&["run", "scenarios", "--log-dir", logs, "--jobs", jobs]);
+        ok(&out, &format!("run --jobs {jobs}"));
+        let mut decoded = Vec::new();
+        for f in super::tomls(&super::root().join("scenarios")) {
+            let name = f.file_stem().unwrap().to_str().unwrap().to_string();
+            let log = dir.join(format!("{name}.mcap"));
+            let msgs = tabletop::log::decode_all(&log).unwrap_or_else(|e| panic!("{e}"));
+            decoded.push((name, msgs));
+        }
+        (out, decoded)
+    };
+    let (serial, serial_logs) = run("1");
+    let (two, two_logs) = run("2");
+    assert_eq!(
+        String::from_utf8_lossy(&two.stdout),
+        String::from_utf8_lossy(&serial.stdout)
+    );
+    // The progress lines too: scenarios start in file order on any number of threads.
+    assert_eq!(
+        String::from_utf8_lossy(&two.stderr),
+        String::from_utf8_lossy(&serial.stderr)
+    );
+    assert!(String::from_utf8_lossy(&serial.stderr).contains("running corner_drop ..."));
+    assert_eq!(serial_logs.len(), two_logs.len());
+    let mut diffs = Vec::new();
+    for ((name, a), (_, b)) in serial_logs.iter().zip(&two_logs) {
+        assert!(!a.is_empty(), "{name}: empty log");
+        diffs.extend(super::determinism::difference(name, a, b));
+    }
+    assert!(diffs.is_empty(), "{}", diffs.join("\n"));
 }
 
 #[test]
@@ -222,6 +431,10 @@ fn merge_rejects_shards_that_do_not_belong_together() {
     assert_exit_2_naming(&merge(&[a.clone(), other.clone()], false), &name(&other));
     let three = one("three", &base, "2/3");
     assert_exit_2_naming(&merge(&[a.clone(), three.clone()], false), &name(&three));
+    assert_exit_2_naming(
+        &merge(&[a.clone(), three.clone()], false),
+        "the same N ways",
+    );
     let run = one(
         "run",
         &[
@@ -235,6 +448,7 @@ fn merge_rejects_shards_that_do_not_belong_together() {
     assert_exit_2_naming(&merge(&[a.clone(), run.clone()], false), &name(&run));
     // A shard twice, a shard missing.
     assert_exit_2_naming(&merge(&[a.clone(), a.clone()], false), &name(&a));
+    assert_exit_2_naming(&merge(&[a.clone(), a.clone()], false), "shard 1/2 again");
     assert_exit_2_naming(
         &merge(std::slice::from_ref(&b), false),
         "shard 1/2 is missing",
