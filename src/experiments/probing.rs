@@ -5,6 +5,7 @@ use super::{parallel, ExperimentError, ExperimentParams, ExperimentResult, Exper
 use crate::geometry::ConvexPolygon;
 use crate::sensing::probing::{
     acute_angles, identify, probe_bound, reconstruct, Disk, Family, PolygonOracle, ProbeOptions,
+    Strategy,
 };
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -40,6 +41,9 @@ struct ProbeRun {
     probes: Option<usize>,
     /// Algorithm 2: neither the answer nor a consistent member was the probed one.
     wrong: bool,
+    /// Algorithm 1 only: probes of the baseline strategy (`Strategy::QueryOnly`) on the same
+    /// polygon, disk and first probe, or `None` when it stopped with a typed error.
+    baseline: Option<usize>,
 }
 
 /// Algorithm 1 on one polygon of `fam` with about `n` vertices, everything drawn from `rng`.
@@ -53,14 +57,33 @@ fn reconstruct_run(rng: &mut ChaCha8Rng, fam: Family, n: usize) -> ProbeRun {
     };
     let k = acute_angles(poly.vertices());
     let bound = probe_bound(poly.len(), k);
-    let probes = reconstruct(&mut PolygonOracle::new((*poly).clone()), disk, &opts)
+    let result = reconstruct(&mut PolygonOracle::new((*poly).clone()), disk, &opts).ok();
+    let probes = result.as_ref().map(|r| r.count());
+    // An answer is right if every true vertex has a reconstructed one within 1e-7 of the
+    // polygon's size and back.
+    let wrong = result.as_ref().is_some_and(|r| {
+        let (lo, hi) = poly.aabb();
+        let tol = 1e-7 * (hi - lo).norm();
+        let near = |a: &[crate::geometry::Point], b: &[crate::geometry::Point]| {
+            a.iter().all(|p| b.iter().any(|q| (p - q).norm() <= tol))
+        };
+        r.vertices.len() != poly.len()
+            || !near(poly.vertices(), &r.vertices)
+            || !near(&r.vertices, poly.vertices())
+    });
+    let query_only = ProbeOptions {
+        strategy: Strategy::QueryOnly,
+        ..opts
+    };
+    let baseline = reconstruct(&mut PolygonOracle::new((*poly).clone()), disk, &query_only)
         .ok()
         .map(|r| r.count());
     ProbeRun {
         n: poly.len(),
         bound,
         probes,
-        wrong: false,
+        wrong,
+        baseline,
     }
 }
 
@@ -100,6 +123,7 @@ fn identify_run(rng: &mut ChaCha8Rng, m: usize) -> ProbeRun {
         probes: id.as_ref().map(|id| id.count()),
         wrong: id
             .is_some_and(|id| id.index != pick && !id.consistent.iter().any(|(i, _)| *i == pick)),
+        baseline: None,
     }
 }
 
@@ -148,6 +172,12 @@ fn run(p: &ExperimentParams) -> Result<ExperimentResult, ExperimentError> {
         let fails = mine.iter().filter(|r| r.probes.is_none()).count();
         match *case {
             Case::Reconstruct(fam, _) => {
+                let answered: Vec<usize> = mine.iter().filter_map(|r| r.baseline).collect();
+                let baseline_mean = if answered.is_empty() {
+                    Value::Null
+                } else {
+                    json!(answered.iter().sum::<usize>() as f64 / answered.len() as f64)
+                };
                 let mean_n = mine.iter().map(|r| r.n).sum::<usize>() as f64 / trials as f64;
                 rows.push(json!({
                     "algorithm": "1",
@@ -160,7 +190,10 @@ fn run(p: &ExperimentParams) -> Result<ExperimentResult, ExperimentError> {
                     "max": max,
                     "bound": mine.iter().map(|r| r.bound).fold(0.0f64, f64::max),
                     "over_bound": over,
+                    "wrong": mine.iter().filter(|r| r.wrong).count(),
                     "lower_bound_2n": 2.0 * mean_n,
+                    "baseline_failed": mine.iter().filter(|r| r.baseline.is_none()).count(),
+                    "baseline_mean": baseline_mean,
                 }));
             }
             Case::Identify(m) => rows.push(json!({
@@ -183,7 +216,8 @@ fn run(p: &ExperimentParams) -> Result<ExperimentResult, ExperimentError> {
         notes: vec![
             "bound: the largest 3.5n + k + 2 over the trials (Theorem IV.9); over_bound counts runs above their own polygon's bound".into(),
             "lower_bound_2n: a reading is one number and a convex n-gon has 2n degrees of freedom, so no strategy uses fewer than 2n probes in general".into(),
-            "failed: runs that stopped with a typed error (never a wrong polygon: results are checked against every reading)".into(),
+            "failed: runs that stopped with a typed error; wrong: runs that answered with vertices more than 1e-7 of the polygon's size from the true ones (Algorithm 1) or named a member that is not the probed one (Algorithm 2)".into(),
+            "baseline_failed, baseline_mean: the same polygons with Strategy::QueryOnly, Phase 1's choice of query points until every edge is confirmed (no Phase 2 walk), same budget".into(),
         ],
     })
 }

@@ -1141,7 +1141,8 @@ impl Run<'_> {
             }
             // Q* before Q (§III.A step 1), the most recently changed corners first.
             let rank = |c: &Corner| if Self::is_q_star(c) { 0 } else { 2 };
-            self.stack.retain(|&i| self.e[i].alive && self.e[i].joined.is_none());
+            self.stack
+                .retain(|&i| self.e[i].alive && self.e[i].joined.is_none());
             self.stack.dedup();
             let mut order: Vec<usize> = self.stack.iter().rev().copied().collect();
             let start = self.e.iter().position(|e| e.alive).unwrap_or(0);
@@ -1153,8 +1154,17 @@ impl Run<'_> {
                 i = self.next(i);
             }
             let mut pick: Option<(usize, Corner, u8)> = None;
+            // A corner probed among the last few probes would read what it read then.
+            let recent: Vec<Point> = self.probes.iter().rev().take(4).map(|p| p.point).collect();
             for &i in &order {
                 let c = self.corner(i)?;
+                let (y, _) = self.corner_probe(&c);
+                if recent
+                    .iter()
+                    .any(|p| (p - y).norm() <= 2.0 * self.tol.nudge + self.tol.point)
+                {
+                    continue;
+                }
                 let r = rank(&c);
                 if pick.as_ref().is_none_or(|p| r < p.2) {
                     pick = Some((i, c, r));
