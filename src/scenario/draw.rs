@@ -32,14 +32,16 @@ fn closed(points: Vec<Point>, colour: Rgba, thickness: f64) -> Polyline {
 }
 
 /// The static world in the `world` frame: fences (their working face and wall), conveyor belts,
-/// table bounds, and sensor sites.
+/// table bounds, sensor sites and probe homes. A movable fence is drawn in its own frame (named
+/// after it, at the identity where the world file puts it), so `/tf` moves it.
 pub fn static_entities(world: &World) -> Vec<SceneEntity> {
     let mut out = Vec::new();
     for f in &world.fences {
+        let frame = if f.movable { f.name.as_str() } else { "world" };
         let d = (f.to - f.from).normalize();
         let right = crate::geometry::Vector::new(d.y, -d.x) * f.thickness;
         let wall = vec![f.from, f.to, f.to + right, f.from + right];
-        let mut e = SceneEntity::new(format!("fence/{}", f.name), "world").polyline(Polyline {
+        let mut e = SceneEntity::new(format!("fence/{}", f.name), frame).polyline(Polyline {
             points: vec![f.from, f.to],
             closed: false,
             colour: colours::FENCE,
@@ -92,6 +94,22 @@ pub fn static_entities(world: &World) -> Vec<SceneEntity> {
                 .label(Label {
                     at: s.site,
                     text: s.name.clone(),
+                    size: 12.0,
+                }),
+        );
+    }
+    for p in &world.probes {
+        out.push(
+            SceneEntity::new(format!("probe/{}/home", p.name), "world")
+                .disc(Disc {
+                    centre: p.home,
+                    radius: 0.06 * size,
+                    colour: Rgba::rgb(0.58, 0.20, 0.72),
+                    filled: false,
+                })
+                .label(Label {
+                    at: p.home,
+                    text: format!("{} (home)", p.name),
                     size: 12.0,
                 }),
         );

@@ -11,6 +11,7 @@ mod world;
 
 pub use actions::{
     cage_schema, disturbance_schema, CageFrame, CageTrace, CAGE_TOPIC, DISTURBANCE_TOPIC,
+    PROBES_TOPIC, PROBE_SCHEMA,
 };
 pub use run::{
     angle_error, build_world, log_path, polygon_segment_distance, run_scenario, RunError,

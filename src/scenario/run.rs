@@ -86,6 +86,8 @@ pub(super) struct Runner<'a> {
     pub(super) rng: ChaCha8Rng,
     pub(super) cages: Vec<CageRun>,
     pub(super) disturbances: Vec<DisturbRun>,
+    /// Results of expectations evaluated at a checkpoint, by expectation index.
+    pub(super) staged: Vec<Option<log::Expectation>>,
 }
 
 pub(super) enum Stop {
@@ -182,6 +184,7 @@ pub fn run_scenario(
         rng: ChaCha8Rng::seed_from_u64(sc.seed ^ 0x5e45_0c0e),
         cages: Vec::new(),
         disturbances: Vec::new(),
+        staged: vec![None; sc.expectations.len()],
     };
     let outcome = r.run();
     let (fault, interrupted) = match outcome {
@@ -199,12 +202,31 @@ pub fn run_scenario(
             detail: f.clone(),
         });
     }
-    let mut results: Vec<log::Expectation> =
-        sc.expectations.iter().map(|e| r.evaluate(e)).collect();
-    results.append(&mut r.implicit);
-    for e in &results {
+    // Expectations a checkpoint already evaluated (and logged) keep that result; a checkpoint
+    // the run never reached (a fault stopped it) leaves a failure that says so.
+    let mut results = Vec::with_capacity(sc.expectations.len() + r.implicit.len());
+    for (k, e) in sc.expectations.iter().enumerate() {
+        match (r.staged[k].take(), &sc.expect_at[k]) {
+            (Some(done), _) => results.push(done),
+            (None, Some(at)) => {
+                let mut x = r.evaluate(e);
+                x.what = format!("at `{at}`: {}", x.what);
+                x.passed = false;
+                x.detail = format!("the run did not reach checkpoint `{at}`");
+                r.log.expectation(t, &x)?;
+                results.push(x);
+            }
+            (None, None) => {
+                let x = r.evaluate(e);
+                r.log.expectation(t, &x)?;
+                results.push(x);
+            }
+        }
+    }
+    for e in &r.implicit {
         r.log.expectation(t, e)?;
     }
+    results.append(&mut r.implicit);
     let passed = fault.is_none() && results.iter().all(|e| e.passed);
     r.log.event(
         t,
@@ -413,6 +435,13 @@ impl Runner<'_> {
                 hold,
                 timeout,
             } => self.settle(part.as_deref(), *speed, *angular_speed, *hold, *timeout)?,
+            Action::Probe {
+                part,
+                probe,
+                disk,
+                tolerance,
+            } => self.probe(part, probe, *disk, *tolerance)?,
+            Action::Checkpoint { name } => self.checkpoint(name)?,
         }
         Ok(())
     }
@@ -481,6 +510,47 @@ impl Runner<'_> {
             passed: false,
             detail: msg,
         });
+        Ok(())
+    }
+
+    /// Evaluates and logs every expectation that names checkpoint `name`, and logs the stage's
+    /// end on `/events` and `/checkpoints` (the time and every part's pose).
+    fn checkpoint(&mut self, name: &str) -> Result<(), Stop> {
+        let t = self.sim.time();
+        let mut held = 0;
+        let mut count = 0;
+        for (k, e) in self.sc.expectations.iter().enumerate() {
+            if self.sc.expect_at[k].as_deref() != Some(name) {
+                continue;
+            }
+            let mut x = self.evaluate(e);
+            x.what = format!("at `{name}`: {}", x.what);
+            self.log.expectation(t, &x)?;
+            count += 1;
+            held += usize::from(x.passed);
+            self.staged[k] = Some(x);
+        }
+        let poses: Vec<serde_json::Value> = (0..self.sim.parts.len())
+            .map(|i| {
+                let p = self.sim.part_pose(i);
+                json!({"part": self.sim.parts[i].name, "x": p.x, "y": p.y, "theta": p.theta})
+            })
+            .collect();
+        self.log.json(
+            "/checkpoints",
+            t,
+            &json!({"checkpoint": name, "expectations": count, "held": held, "poses": poses}),
+        )?;
+        self.log.event(
+            t,
+            if held == count {
+                Level::Info
+            } else {
+                Level::Warning
+            },
+            "checkpoint",
+            &format!("checkpoint `{name}`: {held} of {count} expectations held"),
+        )?;
         Ok(())
     }
 

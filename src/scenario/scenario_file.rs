@@ -80,6 +80,9 @@ struct StepFile {
     gust: Option<Num>,
     shake: Option<Num>,
     boost: Option<Num>,
+    probe: Option<Spanned<String>>,
+    disk: Option<Spanned<Vec<f64>>>,
+    name: Option<Spanned<String>>,
 }
 
 impl StepFile {
@@ -109,7 +112,10 @@ impl StepFile {
             tolerance,
             gust,
             shake,
-            boost
+            boost,
+            probe,
+            disk,
+            name
         );
         v
     }
@@ -129,6 +135,8 @@ struct ExpectFile {
     tolerance: Option<Spanned<toml::Value>>,
     theta: Option<Spanned<Angle>>,
     push_angle: Option<Spanned<Angle>>,
+    /// Taken by every kind, so not in [`ExpectFile::present`].
+    at: Option<Spanned<String>>,
 }
 
 impl ExpectFile {
@@ -177,6 +185,8 @@ const STEP_KEYS: &[(&str, &[&str], &[&str])] = &[
         &["timeout"],
         &["part", "speed", "angular_speed", "hold"],
     ),
+    ("probe", &["part", "probe", "disk"], &["tolerance"]),
+    ("checkpoint", &["name"], &[]),
 ];
 
 /// The keys each expectation kind takes: (required, optional).
@@ -434,6 +444,29 @@ pub enum Action {
         /// Give up after this long.
         timeout: f64,
     },
+    /// Reconstruct a convex part with a world probe carried by a robot finger (Adler, Panahi,
+    /// van der Stappen & Goldberg, Algorithm 1): the finger places the probe where the
+    /// algorithm asks, each reading is the exact distance to the nearest part's collider polygon
+    /// in the live world ([`crate::sensing::scene::read_probe`]), and the run records whether the
+    /// reconstructed polygon is the part at its true pose (every vertex within `tolerance` × the
+    /// part's size) and whether the probe count is within 3.5n + k + 2. Takes no time.
+    Probe {
+        /// Instance name.
+        part: String,
+        /// The world probe's name.
+        probe: String,
+        /// The known disk D that must strictly contain the part.
+        disk: crate::sensing::probing::Disk,
+        /// Vertex tolerance relative to the part's size, its largest centroid-to-vertex distance
+        /// (default 1e-7; a noisy probe needs a wider one).
+        tolerance: f64,
+    },
+    /// Mark the end of a stage: every expectation with `at = "<name>"` is evaluated here, on
+    /// the world as it is now, and logged at this time. Takes no time.
+    Checkpoint {
+        /// The stage's name.
+        name: String,
+    },
 }
 
 /// What must hold at the end of the run.
@@ -542,8 +575,11 @@ pub struct Scenario {
     pub placements: Vec<Placement>,
     /// The timeline.
     pub timeline: Vec<Action>,
-    /// Expectations checked at the end.
+    /// Expectations, in file order.
     pub expectations: Vec<Expectation>,
+    /// Where each expectation (same index) is evaluated: the checkpoint it names with `at`, or
+    /// `None` for the end of the run.
+    pub expect_at: Vec<Option<String>>,
 }
 
 /// Loads and validates a scenario file and the world it names (relative to the scenario's
@@ -701,6 +737,8 @@ pub fn scenario_from_source(src: &Source) -> Result<Scenario, FileError> {
     let mut timeline = Vec::new();
     // Parts caged so far along the timeline: `transport` needs an earlier `form_cage`.
     let mut caged: Vec<String> = Vec::new();
+    // Checkpoint names so far: unique, and what `expect.at` may name.
+    let mut checkpoints: Vec<String> = Vec::new();
     for (i, s) in f.step.iter().enumerate() {
         let span = s.span();
         let st = s.get_ref();
@@ -921,10 +959,112 @@ pub fn scenario_from_source(src: &Source) -> Result<Scenario, FileError> {
                 hold: opt_nonneg(src, &st.hold, &k("hold"), 0.25)?,
                 timeout: positive(src, st.timeout.as_ref().unwrap(), &k("timeout"))?,
             },
+            "probe" => {
+                let name = st.part.as_ref().unwrap();
+                let part = instance(name, &k("part"))?;
+                let def = placements
+                    .iter()
+                    .find(|p| p.name == part)
+                    .and_then(|p| world.part(&p.part))
+                    .expect("instance checked above");
+                if !def.polygon.is_convex() {
+                    let v = def.polygon.reflex_vertices()[0];
+                    return Err(src.error(
+                        name.span(),
+                        format!(
+                            "key `{}`: part `{part}` is not convex (vertex {v} is reflex): the probe reconstructs convex parts",
+                            k("part")
+                        ),
+                    ));
+                }
+                let pname = st.probe.as_ref().unwrap();
+                if !world.probes.iter().any(|p| &p.name == pname.get_ref()) {
+                    return Err(src.error(
+                        pname.span(),
+                        format!(
+                            "key `{}`: world `{}` has no probe `{}`",
+                            k("probe"),
+                            world.name,
+                            pname.get_ref()
+                        ),
+                    ));
+                }
+                let d = st.disk.as_ref().unwrap();
+                let disk = match d.get_ref().as_slice() {
+                    [cx, cy, r] => crate::sensing::probing::Disk::new(
+                        crate::geometry::Point::new(*cx, *cy),
+                        *r,
+                    )
+                    .map_err(|_| {
+                        src.error(
+                            d.span(),
+                            format!(
+                                "key `{}`: the centre must be finite and the radius a finite number > 0",
+                                k("disk")
+                            ),
+                        )
+                    })?,
+                    _ => {
+                        return Err(src.error(
+                            d.span(),
+                            format!(
+                                "key `{}`: expected the known disk [cx, cy, radius]",
+                                k("disk")
+                            ),
+                        ))
+                    }
+                };
+                // Wherever the part comes to rest, a disk no wider than the part cannot hold it.
+                let vs = def.polygon.vertices();
+                let half = 0.5
+                    * vs.iter()
+                        .flat_map(|a| vs.iter().map(move |b| (a - b).norm()))
+                        .fold(0.0, f64::max);
+                if disk.radius <= half {
+                    return Err(src.error(
+                        d.span(),
+                        format!(
+                            "key `{}`: radius {} cannot contain part `{part}` (half its diameter is {half:.4})",
+                            k("disk"),
+                            disk.radius
+                        ),
+                    ));
+                }
+                Action::Probe {
+                    part,
+                    probe: pname.get_ref().clone(),
+                    disk,
+                    tolerance: opt_positive(src, &st.tolerance, &k("tolerance"), 1e-7)?,
+                }
+            }
+            "checkpoint" => {
+                let n = st.name.as_ref().unwrap();
+                if n.get_ref().trim().is_empty() {
+                    return Err(src.error(
+                        n.span(),
+                        format!("key `{}`: a checkpoint needs a name", k("name")),
+                    ));
+                }
+                if checkpoints.contains(n.get_ref()) {
+                    return Err(src.error(
+                        n.span(),
+                        format!(
+                            "key `{}`: checkpoint `{}` is named twice",
+                            k("name"),
+                            n.get_ref()
+                        ),
+                    ));
+                }
+                checkpoints.push(n.get_ref().clone());
+                Action::Checkpoint {
+                    name: n.get_ref().clone(),
+                }
+            }
             _ => unreachable!("check_keys accepts only listed actions"),
         });
     }
     let mut expectations = Vec::new();
+    let mut expect_at = Vec::new();
     for (i, e) in f.expect.iter().enumerate() {
         let span = e.span();
         let ex = e.get_ref();
@@ -940,6 +1080,25 @@ pub fn scenario_from_source(src: &Source) -> Result<Scenario, FileError> {
         )?;
         let k = |f: &str| format!("expect[{i}].{f}");
         let part = instance(ex.part.as_ref().unwrap(), &k("part"))?;
+        expect_at.push(match &ex.at {
+            Some(a) if checkpoints.contains(a.get_ref()) => Some(a.get_ref().clone()),
+            Some(a) => {
+                return Err(src.error(
+                    a.span(),
+                    format!(
+                        "key `{}`: no checkpoint step named `{}`{}",
+                        k("at"),
+                        a.get_ref(),
+                        if checkpoints.is_empty() {
+                            String::new()
+                        } else {
+                            format!(" (the timeline has {})", checkpoints.join(", "))
+                        }
+                    ),
+                ))
+            }
+            None => None,
+        });
         let symmetry = match &ex.symmetry {
             Some(s) => angle(s, &k("symmetry"), true)?,
             None => std::f64::consts::TAU,
@@ -1040,6 +1199,7 @@ pub fn scenario_from_source(src: &Source) -> Result<Scenario, FileError> {
         placements,
         timeline,
         expectations,
+        expect_at,
     })
 }
 

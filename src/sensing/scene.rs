@@ -95,3 +95,34 @@ pub fn read_probe(scene: &dyn Scene, site: &Point) -> f64 {
 pub fn read_detector(scene: &dyn Scene, site: &Point) -> bool {
     scene.part_polygons().iter().any(|p| p.contains(site))
 }
+
+/// A proximity probe over a scene, as Algorithm 1 of Adler et al. consumes it: every call reads
+/// [`read_probe`] on the scene as it is now (for the live world, the exact distance to the
+/// nearest part's collider polygon at its current pose, −1 inside a part).
+///
+/// ```
+/// use tabletop::geometry::{pt, Polygon};
+/// use tabletop::sensing::probing::ProbeOracle;
+/// use tabletop::sensing::scene::{SceneProbe, StaticScene};
+/// let sq = Polygon::new(vec![pt(0.0, 0.0), pt(1.0, 0.0), pt(1.0, 1.0), pt(0.0, 1.0)]).unwrap();
+/// let scene = StaticScene { parts: vec![sq] };
+/// let mut probe = SceneProbe::new(&scene);
+/// assert_eq!(probe.probe(pt(1.0, 3.0)), 2.0);
+/// assert_eq!(probe.probe(pt(0.5, 0.5)), -1.0);
+/// ```
+pub struct SceneProbe<'a> {
+    scene: &'a dyn Scene,
+}
+
+impl<'a> SceneProbe<'a> {
+    /// A probe that reads `scene`.
+    pub fn new(scene: &'a dyn Scene) -> Self {
+        SceneProbe { scene }
+    }
+}
+
+impl crate::sensing::probing::ProbeOracle for SceneProbe<'_> {
+    fn probe(&mut self, x: Point) -> f64 {
+        read_probe(self.scene, &x)
+    }
+}

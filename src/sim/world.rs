@@ -532,7 +532,14 @@ impl SimWorld {
     pub fn fence_segments(&self) -> Vec<(String, Point, Point)> {
         self.fences
             .iter()
-            .map(|f| (f.name.clone(), f.from, f.to))
+            .map(|f| match f.handle {
+                // A movable fence's body starts at the identity: its pose is its displacement.
+                Some(h) => {
+                    let p = pose_from_rapier(self.phys.bodies[h].position());
+                    (f.name.clone(), p.apply(&f.from), p.apply(&f.to))
+                }
+                None => (f.name.clone(), f.from, f.to),
+            })
             .collect()
     }
 
@@ -675,7 +682,8 @@ impl SimWorld {
         }
     }
 
-    /// Poses of every body worth logging (parts and pushers), in a fixed order.
+    /// Poses of every body worth logging (parts, pushers, then movable fences, whose poses are
+    /// their displacements from where the world file puts them), in a fixed order.
     pub fn body_poses(&self) -> Vec<(String, Pose)> {
         let mut v: Vec<(String, Pose)> = (0..self.parts.len())
             .map(|i| (self.parts[i].name.clone(), self.part_pose(i)))
@@ -685,6 +693,14 @@ impl SimWorld {
                 p.name.clone(),
                 pose_from_rapier(self.phys.bodies[p.handle].position()),
             ));
+        }
+        for f in &self.fences {
+            if let Some(h) = f.handle {
+                v.push((
+                    f.name.clone(),
+                    pose_from_rapier(self.phys.bodies[h].position()),
+                ));
+            }
         }
         v
     }

@@ -3,9 +3,11 @@
 mod cage;
 mod cones;
 mod points;
+mod probe;
 mod vibrate;
 
 pub use cage::{
     cage_schema, disturbance_schema, CageFrame, CageTrace, CAGE_TOPIC, DISTURBANCE_TOPIC,
 };
 pub(super) use cage::{CageCheck, CageRun, DisturbRun};
+pub use probe::{PROBES_TOPIC, PROBE_SCHEMA};
