@@ -15,7 +15,7 @@ pub use actions::{
 };
 pub use run::{
     angle_error, build_world, log_path, polygon_segment_distance, run_scenario, RunError,
-    RunOptions, RunReport,
+    RunOptions, RunReport, CHECKPOINTS_TOPIC, CHECKPOINT_SCHEMA,
 };
 pub use scenario_file::{
     load_scenario, scenario_from_source, Action, Expectation, Placement, PoseSpec, Scenario,

@@ -536,8 +536,10 @@ impl Runner<'_> {
                 json!({"part": self.sim.parts[i].name, "x": p.x, "y": p.y, "theta": p.theta})
             })
             .collect();
+        self.log
+            .register_json(CHECKPOINTS_TOPIC, CHECKPOINT_SCHEMA, &checkpoint_schema())?;
         self.log.json(
-            "/checkpoints",
+            CHECKPOINTS_TOPIC,
             t,
             &json!({"checkpoint": name, "expectations": count, "held": held, "poses": poses}),
         )?;
@@ -708,6 +710,43 @@ impl Runner<'_> {
             }
         }
     }
+}
+
+/// The topic of checkpoints: one message each time a `checkpoint` step ends a stage.
+pub const CHECKPOINTS_TOPIC: &str = "/checkpoints";
+/// The schema name of a message on [`CHECKPOINTS_TOPIC`].
+pub const CHECKPOINT_SCHEMA: &str = "tabletop.Checkpoint";
+
+/// The JSON schema of a checkpoint message.
+fn checkpoint_schema() -> serde_json::Value {
+    json!({
+        "$schema": "https://json-schema.org/draft/2020-12/schema",
+        "title": CHECKPOINT_SCHEMA,
+        "description": "The end of a stage of the timeline: how its expectations (those with `at` naming it) fared, and where every part was.",
+        "type": "object",
+        "properties": {
+            "checkpoint": {"type": "string", "description": "The checkpoint's name."},
+            "expectations": {"type": "integer", "minimum": 0, "description": "Expectations evaluated here."},
+            "held": {"type": "integer", "minimum": 0, "description": "How many of them held."},
+            "poses": {
+                "type": "array",
+                "description": "Every part's pose, in placement order.",
+                "items": {
+                    "type": "object",
+                    "properties": {
+                        "part": {"type": "string"},
+                        "x": {"type": "number"},
+                        "y": {"type": "number"},
+                        "theta": {"type": "number", "description": "Radians, unwrapped."}
+                    },
+                    "required": ["part", "x", "y", "theta"],
+                    "additionalProperties": false
+                }
+            }
+        },
+        "required": ["checkpoint", "expectations", "held", "poses"],
+        "additionalProperties": false
+    })
 }
 
 /// |a − b| modulo `period`, in [0, period/2].

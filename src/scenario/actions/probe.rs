@@ -94,6 +94,26 @@ fn vertex_error(a: &[Point], b: &[Point]) -> f64 {
     one_way(a, b).max(one_way(b, a))
 }
 
+/// Whether every probe lies outside the true polygon, judged by the polygon itself (exact
+/// predicates), not by the reading: `Ok` with the smallest distance from a probe to the
+/// boundary, or `Err` with the indices of the probes strictly inside or on the boundary (a
+/// reading of −1 is also counted as inside, whatever the geometry says).
+fn records_outside(truth: &Polygon, records: &[ProbeRecord]) -> Result<f64, Vec<usize>> {
+    let inside: Vec<usize> = records
+        .iter()
+        .filter(|r| truth.contains(&r.point) || r.reading < 0.0)
+        .map(|r| r.index)
+        .collect();
+    if inside.is_empty() {
+        Ok(records
+            .iter()
+            .map(|r| truth.boundary_distance(&r.point))
+            .fold(f64::INFINITY, f64::min))
+    } else {
+        Err(inside)
+    }
+}
+
 /// What one probing run drew on the scene.
 struct Drawing<'a> {
     probe: &'a str,
@@ -191,6 +211,7 @@ impl Runner<'_> {
         let what_count = format!(
             "probe `{probe}` determines `{part}` within 3.5n + k + 2 = {bound} probes (n = {n}, k = {k})"
         );
+        let what_outside = format!("no probe of `{probe}` lands inside `{part}`");
         if !disk.strictly_contains(&truth) {
             let msg = format!(
                 "the known disk (centre ({}, {}), radius {}) does not strictly contain `{part}` where it rests ({}): nothing was probed",
@@ -200,7 +221,7 @@ impl Runner<'_> {
                 self.sim.part_pose(i)
             );
             self.log.event(t, Level::Error, "probe", &msg)?;
-            for what in [what_shape, what_count] {
+            for what in [what_shape, what_count, what_outside] {
                 self.implicit.push(log::Expectation {
                     what,
                     passed: false,
@@ -248,8 +269,32 @@ impl Runner<'_> {
                 size,
             }),
         )?;
+        let outside = records_outside(&truth, &records);
+        self.implicit.push(log::Expectation {
+            what: what_outside,
+            passed: outside.is_ok(),
+            detail: match outside {
+                Ok(d) => format!(
+                    "{} probes, all outside; the nearest is {d:.3e} units from the boundary",
+                    records.len()
+                ),
+                Err(inside) => format!(
+                    "{} of {} probes inside (first: #{})",
+                    inside.len(),
+                    records.len(),
+                    inside[0]
+                ),
+            },
+        });
         match result {
-            Ok(r) => self.probe_result(part, probe, &truth, &r, (tol, bound), [what_shape, what_count]),
+            Ok(r) => self.probe_result(
+                part,
+                probe,
+                &truth,
+                &r,
+                (tol, bound),
+                [what_shape, what_count],
+            ),
             Err(e) => {
                 let msg = format!("after {} probes: {e}", records.len());
                 self.log.json(
@@ -352,8 +397,8 @@ mod tests {
         // equilateral triangle three.
         let right = Polygon::new(vec![pt(0.0, 0.0), pt(60.0, 0.0), pt(0.0, 35.0)]).unwrap();
         assert_eq!(acute(&right), 2);
-        let rect = Polygon::new(vec![pt(0.0, 0.0), pt(6.0, 0.0), pt(6.0, 3.0), pt(0.0, 3.0)])
-            .unwrap();
+        let rect =
+            Polygon::new(vec![pt(0.0, 0.0), pt(6.0, 0.0), pt(6.0, 3.0), pt(0.0, 3.0)]).unwrap();
         assert_eq!(acute(&rect), 0);
         let h = 3f64.sqrt() / 2.0;
         let eq = Polygon::new(vec![pt(0.0, 0.0), pt(1.0, 0.0), pt(0.5, h)]).unwrap();
@@ -369,5 +414,28 @@ mod tests {
         assert_eq!(vertex_error(&b, &a), 3.0);
         assert_eq!(vertex_error(&a, &a), 0.0);
         assert!(vertex_error(&a, &[]).is_infinite());
+    }
+
+    #[test]
+    fn records_outside_names_probes_inside_on_the_boundary_or_reading_inside() {
+        let square =
+            Polygon::new(vec![pt(0.0, 0.0), pt(2.0, 0.0), pt(2.0, 2.0), pt(0.0, 2.0)]).unwrap();
+        let rec = |index: usize, x: f64, y: f64, reading: f64| ProbeRecord {
+            index,
+            point: pt(x, y),
+            reading,
+        };
+        // Outside: the nearest is (3, 1), 1 from the edge x = 2.
+        let out = [rec(0, 3.0, 1.0, 1.0), rec(1, -2.0, -2.0, 8f64.sqrt())];
+        assert_eq!(records_outside(&square, &out), Ok(1.0));
+        // Inside (1, 1), on the boundary (2, 1), and a reading of -1 where the geometry says
+        // outside: all three are named.
+        let bad = [
+            rec(0, 3.0, 1.0, 1.0),
+            rec(1, 1.0, 1.0, -1.0),
+            rec(2, 2.0, 1.0, 0.0),
+            rec(3, 5.0, 5.0, -1.0),
+        ];
+        assert_eq!(records_outside(&square, &bad), Err(vec![1, 2, 3]));
     }
 }
