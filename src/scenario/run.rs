@@ -480,8 +480,10 @@ impl Runner<'_> {
                     self.settled[i] = Some(true);
                     let p = self.sim.part_pose(i);
                     let name = self.sim.parts[i].name.clone();
+                    self.log
+                        .register_json(SETTLE_TOPIC, SETTLE_SCHEMA, &settle_schema())?;
                     self.log.json(
-                        "/settle",
+                        SETTLE_TOPIC,
                         t,
                         &json!({"part": name, "settled": true, "after": t - start, "pose": {"x": p.x, "y": p.y, "theta": p.theta}}),
                     )?;
@@ -710,6 +712,38 @@ impl Runner<'_> {
             }
         }
     }
+}
+
+/// The topic of settling: one message per part each time a `settle` step sees it come to rest.
+pub const SETTLE_TOPIC: &str = "/settle";
+/// The schema name of a message on [`SETTLE_TOPIC`].
+pub const SETTLE_SCHEMA: &str = "tabletop.Settle";
+
+/// The JSON schema of a settle message.
+fn settle_schema() -> serde_json::Value {
+    json!({
+        "$schema": "https://json-schema.org/draft/2020-12/schema",
+        "title": SETTLE_SCHEMA,
+        "description": "A part came to rest: it stayed below the step's speeds for its hold time.",
+        "type": "object",
+        "properties": {
+            "part": {"type": "string"},
+            "settled": {"type": "boolean"},
+            "after": {"type": "number", "minimum": 0, "description": "Seconds since the settle step began."},
+            "pose": {
+                "type": "object",
+                "properties": {
+                    "x": {"type": "number"},
+                    "y": {"type": "number"},
+                    "theta": {"type": "number", "description": "Radians, unwrapped."}
+                },
+                "required": ["x", "y", "theta"],
+                "additionalProperties": false
+            }
+        },
+        "required": ["part", "settled", "after", "pose"],
+        "additionalProperties": false
+    })
 }
 
 /// The topic of checkpoints: one message each time a `checkpoint` step ends a stage.

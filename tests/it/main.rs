@@ -6,6 +6,7 @@ mod cli;
 mod determinism;
 mod faults;
 mod feeder;
+mod flagship;
 mod identify;
 mod log;
 mod props;

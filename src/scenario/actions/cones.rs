@@ -10,7 +10,32 @@ use super::super::run::{Runner, Stop};
 use crate::geometry::{ConvexPolygon, Point, Pose};
 use crate::log::{self, Label, Level, Polyline, Rgba, SceneEntity};
 use crate::sensing::inscription::{one_cone_locus, Cone, PoseCandidate};
-use serde_json::json;
+use serde_json::{json, Value};
+
+/// The topic of cone readings: one message per sensor each time `sense_cones` reads it.
+pub const CONES_TOPIC: &str = "/sensors/cones";
+/// The schema name of a reading on [`CONES_TOPIC`].
+pub const CONE_READING_SCHEMA: &str = "tabletop.ConeReading";
+
+/// The JSON schema of a cone reading.
+pub fn cone_reading_schema() -> Value {
+    let vector =
+        json!({"type": "array", "items": {"type": "number"}, "minItems": 2, "maxItems": 2});
+    json!({
+        "$schema": "https://json-schema.org/draft/2020-12/schema",
+        "title": CONE_READING_SCHEMA,
+        "description": "One cone view of a part from a sensor site: its apex and the unit directions of its two outermost occluding rays, after the sensor's noise (Jia & Erdmann §2.2).",
+        "type": "object",
+        "properties": {
+            "sensor": {"type": "string", "description": "The cone sensor's name."},
+            "apex": {"description": "The sensor's site, world frame.", "type": "array", "items": {"type": "number"}, "minItems": 2, "maxItems": 2},
+            "left": vector,
+            "right": vector
+        },
+        "required": ["sensor", "apex", "left", "right"],
+        "additionalProperties": false
+    })
+}
 
 /// Cone rays.
 const RAY: Rgba = Rgba::rgb(0.72, 0.53, 0.04);
@@ -133,8 +158,10 @@ impl Runner<'_> {
                 c.left = Pose::new(0.0, 0.0, a).rotate(&c.left);
                 c.right = Pose::new(0.0, 0.0, b).rotate(&c.right);
             }
+            self.log
+                .register_json(CONES_TOPIC, CONE_READING_SCHEMA, &cone_reading_schema())?;
             self.log.json(
-                "/sensors/cones",
+                CONES_TOPIC,
                 t,
                 &json!({"sensor": name, "apex": [c.apex.x, c.apex.y], "left": [c.left.x, c.left.y], "right": [c.right.x, c.right.y]}),
             )?;
@@ -154,8 +181,7 @@ impl Runner<'_> {
         match poses_from_cones(&hull, &cones, &tol) {
             Ok(cands) => {
                 let hit = cands.iter().position(|c| c.contains(&truth));
-                self.log.json(
-                    "/estimates",
+                self.log_estimate(
                     t,
                     &json!({"method": "cones", "part": part, "count": cands.len(), "true_pose_index": hit,
                         "poses": cands.iter().map(|c| json!({"x": c.pose.x, "y": c.pose.y, "theta": c.pose.theta, "residual": c.residual})).collect::<Vec<_>>()}),

@@ -29,6 +29,29 @@ fn detector_schema() -> Value {
     })
 }
 
+/// The topic of a detector set's readings together: one message each time `identify_points`
+/// reads its detectors (each reading is also on [`DETECTORS_TOPIC`]).
+pub const DETECTOR_SET_TOPIC: &str = "/sensors/detectors";
+/// The schema name of a message on [`DETECTOR_SET_TOPIC`].
+pub const DETECTOR_SET_SCHEMA: &str = "tabletop.DetectorSet";
+
+/// The JSON schema of a detector set's readings.
+pub fn detector_set_schema() -> Value {
+    json!({
+        "$schema": "https://json-schema.org/draft/2020-12/schema",
+        "title": DETECTOR_SET_SCHEMA,
+        "description": "The sample points planned for a part's corner stable poses and whether the part covers each (Jia & Erdmann §3).",
+        "type": "object",
+        "properties": {
+            "part": {"type": "string"},
+            "points": {"type": "array", "items": {"type": "array", "items": {"type": "number"}, "minItems": 2, "maxItems": 2}, "description": "The detectors' points, world frame, in plan order."},
+            "covered": {"type": "array", "items": {"type": "boolean"}, "description": "Whether the part covers each point (same order)."}
+        },
+        "required": ["part", "points", "covered"],
+        "additionalProperties": false
+    })
+}
+
 /// Covered detectors are drawn filled in this colour, uncovered ones as grey outlines.
 const COVERED: Rgba = Rgba::rgb(0.90, 0.10, 0.10);
 const UNCOVERED: Rgba = Rgba::rgb(0.65, 0.65, 0.65);
@@ -80,8 +103,13 @@ impl Runner<'_> {
             .iter()
             .map(|p| read_detector(&scene, p))
             .collect();
+        self.log.register_json(
+            DETECTOR_SET_TOPIC,
+            DETECTOR_SET_SCHEMA,
+            &detector_set_schema(),
+        )?;
         self.log.json(
-            "/sensors/detectors",
+            DETECTOR_SET_TOPIC,
             t,
             &json!({"part": part, "points": plan.points.iter().map(|p| [p.x, p.y]).collect::<Vec<_>>(), "covered": readings}),
         )?;
@@ -93,8 +121,7 @@ impl Runner<'_> {
         let truth = self.sim.part_pose(i);
         let size = poly.radius_about_centroid();
         let rests = crate::feeding::match_pose(&analytic, &truth, 0.02, 0.02 * size);
-        self.log.json(
-            "/estimates",
+        self.log_estimate(
             t,
             &json!({"method": "points", "part": part, "detectors": plan.points.len(), "poses": analytic.len(), "identified": got, "resting_pose": rests}),
         )?;

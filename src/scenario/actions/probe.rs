@@ -297,8 +297,7 @@ impl Runner<'_> {
             ),
             Err(e) => {
                 let msg = format!("after {} probes: {e}", records.len());
-                self.log.json(
-                    "/estimates",
+                self.log_estimate(
                     t,
                     &json!({"method": "probe", "part": part, "probe": probe, "count": records.len(), "bound": bound, "vertices": [], "error": e.to_string()}),
                 )?;
@@ -328,8 +327,7 @@ impl Runner<'_> {
         let t = self.sim.time();
         let err = vertex_error(truth.vertices(), &r.vertices);
         let same_n = r.vertices.len() == truth.len();
-        self.log.json(
-            "/estimates",
+        self.log_estimate(
             t,
             &json!({"method": "probe", "part": part, "probe": probe, "count": r.count(), "bound": bound,
                 "acute": r.acute, "phase1_probes": r.phase1_probes,
