@@ -25,7 +25,7 @@ const GOLDEN: &[(&str, u64)] = &[
     ("corner_drop", 0x9d1d_97fd_d111_b5ed),
     ("corner_nonconvex", 0x86e7_39ae_b646_f115),
     ("feeder_rectangle", 0xc2e2_0732_daf3_a580),
-    ("flagship", 0x3e0b_1dde_186f_29ec),
+    ("flagship", 0xefa9_d811_c8f7_e725),
     ("probe_corner", 0xb533_1690_fb7a_4ebc),
     ("pusher_square", 0x0f12_7d4d_5c70_35f7),
 ];
