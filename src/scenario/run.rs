@@ -86,6 +86,8 @@ pub(super) struct Runner<'a> {
     pub(super) rng: ChaCha8Rng,
     pub(super) cages: Vec<CageRun>,
     pub(super) disturbances: Vec<DisturbRun>,
+    /// Results of expectations evaluated at a checkpoint, by expectation index.
+    pub(super) staged: Vec<Option<log::Expectation>>,
 }
 
 pub(super) enum Stop {
@@ -182,6 +184,7 @@ pub fn run_scenario(
         rng: ChaCha8Rng::seed_from_u64(sc.seed ^ 0x5e45_0c0e),
         cages: Vec::new(),
         disturbances: Vec::new(),
+        staged: vec![None; sc.expectations.len()],
     };
     let outcome = r.run();
     let (fault, interrupted) = match outcome {
@@ -199,12 +202,31 @@ pub fn run_scenario(
             detail: f.clone(),
         });
     }
-    let mut results: Vec<log::Expectation> =
-        sc.expectations.iter().map(|e| r.evaluate(e)).collect();
-    results.append(&mut r.implicit);
-    for e in &results {
+    // Expectations a checkpoint already evaluated (and logged) keep that result; a checkpoint
+    // the run never reached (a fault stopped it) leaves a failure that says so.
+    let mut results = Vec::with_capacity(sc.expectations.len() + r.implicit.len());
+    for (k, e) in sc.expectations.iter().enumerate() {
+        match (r.staged[k].take(), &sc.expect_at[k]) {
+            (Some(done), _) => results.push(done),
+            (None, Some(at)) => {
+                let mut x = r.evaluate(e);
+                x.what = format!("at `{at}`: {}", x.what);
+                x.passed = false;
+                x.detail = format!("the run did not reach checkpoint `{at}`");
+                r.log.expectation(t, &x)?;
+                results.push(x);
+            }
+            (None, None) => {
+                let x = r.evaluate(e);
+                r.log.expectation(t, &x)?;
+                results.push(x);
+            }
+        }
+    }
+    for e in &r.implicit {
         r.log.expectation(t, e)?;
     }
+    results.append(&mut r.implicit);
     let passed = fault.is_none() && results.iter().all(|e| e.passed);
     r.log.event(
         t,
@@ -413,6 +435,13 @@ impl Runner<'_> {
                 hold,
                 timeout,
             } => self.settle(part.as_deref(), *speed, *angular_speed, *hold, *timeout)?,
+            Action::Probe {
+                part,
+                probe,
+                disk,
+                tolerance,
+            } => self.probe(part, probe, *disk, *tolerance)?,
+            Action::Checkpoint { name } => self.checkpoint(name)?,
         }
         Ok(())
     }
@@ -451,8 +480,10 @@ impl Runner<'_> {
                     self.settled[i] = Some(true);
                     let p = self.sim.part_pose(i);
                     let name = self.sim.parts[i].name.clone();
+                    self.log
+                        .register_json(SETTLE_TOPIC, SETTLE_SCHEMA, &settle_schema())?;
                     self.log.json(
-                        "/settle",
+                        SETTLE_TOPIC,
                         t,
                         &json!({"part": name, "settled": true, "after": t - start, "pose": {"x": p.x, "y": p.y, "theta": p.theta}}),
                     )?;
@@ -481,6 +512,49 @@ impl Runner<'_> {
             passed: false,
             detail: msg,
         });
+        Ok(())
+    }
+
+    /// Evaluates and logs every expectation that names checkpoint `name`, and logs the stage's
+    /// end on `/events` and `/checkpoints` (the time and every part's pose).
+    fn checkpoint(&mut self, name: &str) -> Result<(), Stop> {
+        let t = self.sim.time();
+        let mut held = 0;
+        let mut count = 0;
+        for (k, e) in self.sc.expectations.iter().enumerate() {
+            if self.sc.expect_at[k].as_deref() != Some(name) {
+                continue;
+            }
+            let mut x = self.evaluate(e);
+            x.what = format!("at `{name}`: {}", x.what);
+            self.log.expectation(t, &x)?;
+            count += 1;
+            held += usize::from(x.passed);
+            self.staged[k] = Some(x);
+        }
+        let poses: Vec<serde_json::Value> = (0..self.sim.parts.len())
+            .map(|i| {
+                let p = self.sim.part_pose(i);
+                json!({"part": self.sim.parts[i].name, "x": p.x, "y": p.y, "theta": p.theta})
+            })
+            .collect();
+        self.log
+            .register_json(CHECKPOINTS_TOPIC, CHECKPOINT_SCHEMA, &checkpoint_schema())?;
+        self.log.json(
+            CHECKPOINTS_TOPIC,
+            t,
+            &json!({"checkpoint": name, "expectations": count, "held": held, "poses": poses}),
+        )?;
+        self.log.event(
+            t,
+            if held == count {
+                Level::Info
+            } else {
+                Level::Warning
+            },
+            "checkpoint",
+            &format!("checkpoint `{name}`: {held} of {count} expectations held"),
+        )?;
         Ok(())
     }
 
@@ -638,6 +712,75 @@ impl Runner<'_> {
             }
         }
     }
+}
+
+/// The topic of settling: one message per part each time a `settle` step sees it come to rest.
+pub const SETTLE_TOPIC: &str = "/settle";
+/// The schema name of a message on [`SETTLE_TOPIC`].
+pub const SETTLE_SCHEMA: &str = "tabletop.Settle";
+
+/// The JSON schema of a settle message.
+fn settle_schema() -> serde_json::Value {
+    json!({
+        "$schema": "https://json-schema.org/draft/2020-12/schema",
+        "title": SETTLE_SCHEMA,
+        "description": "A part came to rest: it stayed below the step's speeds for its hold time.",
+        "type": "object",
+        "properties": {
+            "part": {"type": "string"},
+            "settled": {"type": "boolean"},
+            "after": {"type": "number", "minimum": 0, "description": "Seconds since the settle step began."},
+            "pose": {
+                "type": "object",
+                "properties": {
+                    "x": {"type": "number"},
+                    "y": {"type": "number"},
+                    "theta": {"type": "number", "description": "Radians, unwrapped."}
+                },
+                "required": ["x", "y", "theta"],
+                "additionalProperties": false
+            }
+        },
+        "required": ["part", "settled", "after", "pose"],
+        "additionalProperties": false
+    })
+}
+
+/// The topic of checkpoints: one message each time a `checkpoint` step ends a stage.
+pub const CHECKPOINTS_TOPIC: &str = "/checkpoints";
+/// The schema name of a message on [`CHECKPOINTS_TOPIC`].
+pub const CHECKPOINT_SCHEMA: &str = "tabletop.Checkpoint";
+
+/// The JSON schema of a checkpoint message.
+fn checkpoint_schema() -> serde_json::Value {
+    json!({
+        "$schema": "https://json-schema.org/draft/2020-12/schema",
+        "title": CHECKPOINT_SCHEMA,
+        "description": "The end of a stage of the timeline: how its expectations (those with `at` naming it) fared, and where every part was.",
+        "type": "object",
+        "properties": {
+            "checkpoint": {"type": "string", "description": "The checkpoint's name."},
+            "expectations": {"type": "integer", "minimum": 0, "description": "Expectations evaluated here."},
+            "held": {"type": "integer", "minimum": 0, "description": "How many of them held."},
+            "poses": {
+                "type": "array",
+                "description": "Every part's pose, in placement order.",
+                "items": {
+                    "type": "object",
+                    "properties": {
+                        "part": {"type": "string"},
+                        "x": {"type": "number"},
+                        "y": {"type": "number"},
+                        "theta": {"type": "number", "description": "Radians, unwrapped."}
+                    },
+                    "required": ["part", "x", "y", "theta"],
+                    "additionalProperties": false
+                }
+            }
+        },
+        "required": ["checkpoint", "expectations", "held", "poses"],
+        "additionalProperties": false
+    })
 }
 
 /// |a − b| modulo `period`, in [0, period/2].
