@@ -76,14 +76,6 @@ impl Member {
     }
 }
 
-/// A hypothesis: the walk's current vertex is member vertex `j` (clockwise indices), with the
-/// walk having seen `seen` vertices of it so far.
-#[derive(Clone, Copy, Debug)]
-struct Hyp {
-    m: usize,
-    j: usize,
-}
-
 /// Identifies which member of `known` (convex polygons in their own frames) lies, at an unknown
 /// pose, strictly inside `disk`: Algorithm 2 of Adler, Panahi, van der Stappen & Goldberg (§V),
 /// with at most 2n + 2 probes (Theorem V.5).
@@ -97,8 +89,12 @@ struct Hyp {
 /// - Theorem V.5: one probe near the current vertex, beyond the extension of the current edge by
 ///   less than e_min, is tangent to the next edge.
 ///
-/// Every member's edge lengths and exterior angles are checked against each reading; the run
-/// stops as soon as all members still consistent are the same polygon at the same pose.
+/// Every member, placed with each of its vertices at the first vertex found and the first edge
+/// along the confirmed line, predicts every reading exactly; hypotheses whose prediction misses
+/// a reading are dropped, and the run stops as soon as all that remain are the same polygon at
+/// the same pose. (Measuring edge lengths and angles from the readings instead, as the lemmas
+/// read, compounds the errors along the walk: a vertex off by e tilts the next edge by about
+/// e/δ.) Where Lemma V.3 leaves both tangents from a vertex possible, both are placed.
 ///
 /// Decision (where the paper's Theorem V.5 is wrong): at an acute vertex (exterior angle above
 /// π/2) a probe on the extension of the current edge is nearest to the vertex itself, not to the
@@ -159,108 +155,169 @@ pub fn identify(
         tol_match: (1e3 * tol.point).max(1e-9 * e_max),
     };
     // Lemma V.3: the first edge (a line, a point on it, its outward normal) and maybe a vertex.
-    let start = first_edge(&mut w, disk, e_min, psi_max, opts.start_angle)?;
-    // Orient: walking clockwise, P is on the right of d and the outward normal m on the left.
-    let m = start.normal;
-    let d = rot_cw(m);
-    // Hypotheses: every member vertex can be v_1 (the clockwise end of e_1).
-    let mut hyps: Vec<Hyp> = Vec::new();
-    for (mi, mm) in members.iter().enumerate() {
-        for j in 0..mm.w.len() {
-            hyps.push(Hyp { m: mi, j });
+    let starts = first_edge(&mut w, disk, e_min, psi_max, opts.start_angle)?;
+    // Every hypothesis places its member: its vertex j at v_1, the edge into it along d. From
+    // here on each reading is checked against each placed member's own distance (not against
+    // edge lengths and angles measured from the readings, whose errors would compound along the
+    // walk: a vertex off by e tilts the next edge by e/δ). Where Lemma V.3 leaves two tangents,
+    // both are placed and the readings decide.
+    let mut placed: Vec<Placed> = Vec::new();
+    for start in &starts {
+        // Orient: walking clockwise, P is on the right of d and the outward normal on the left.
+        let d = rot_cw(start.normal);
+        // v_1: known already (the vertex found is the clockwise end), else one probe (Lemma
+        // V.4; candidates v_1 = base + s·d, s ∈ [0, e_max]).
+        let v1 = match start.vertex {
+            Some(v) if (start.point - v).dot(&d) <= 0.0 => v,
+            found => {
+                let base = found.unwrap_or(start.point);
+                let phis: Vec<f64> = members.iter().flat_map(|m| m.ext.iter().copied()).collect();
+                vertex_probe(&mut w, base, d, 0.0, e_max, &phis, e_min)?.0
+            }
+        };
+        for (mi, mm) in members.iter().enumerate() {
+            for j in 0..mm.w.len() {
+                placed.push(Placed::new(mm, mi, j, v1, d));
+            }
         }
     }
-    // v_1: known already (the vertex found is the clockwise end), else one probe (Lemma V.4).
-    let (v1, lower) = match start.vertex {
-        // The known point lies behind v along d: v is the clockwise end v_1.
-        Some(v) if (start.point - v).dot(&d) <= 0.0 => (Some(v), None),
-        // Otherwise v is the counterclockwise end v_n: e_1 runs from v along d.
-        Some(v) => (None, Some(v)),
-        None => (None, None),
+    let fit_tol = w.tol_match;
+    let filter = |placed: &mut Vec<Placed>, probes: &[ProbeRecord]| {
+        placed.retain(|p| {
+            probes
+                .iter()
+                .all(|pr| (p.reading(pr.point) - pr.reading).abs() <= fit_tol)
+        });
     };
-    let v1 = match v1 {
-        Some(v) => v,
-        None => {
-            // Candidates: v_1 = base + s·d, s ∈ [0, e_max] (Lemma V.4, "v_n not given").
-            let base = lower.unwrap_or(start.point);
-            let phis: Vec<f64> = members.iter().flat_map(|m| m.ext.iter().copied()).collect();
-            let (v, s) = vertex_probe(&mut w, base, d, 0.0, e_max, &phis, e_min)?;
-            if let Some(vn) = lower {
-                // e_1's length is known: keep hypotheses whose edge into j has it.
-                let l = s;
-                hyps.retain(|h| {
-                    let mm = &members[h.m];
-                    let n = mm.w.len();
-                    (mm.len[(h.j + n - 1) % n] - l).abs() <= w.tol_match
-                });
-                let _ = vn;
-            }
-            v
-        }
-    };
-    let mut vertices = vec![v1];
-    let mut cur_d = d;
-    let mut guard = 0usize;
+    filter(&mut placed, &w.probes);
+    let mut k = 0usize;
     loop {
-        guard += 1;
-        if guard > 10_000 {
-            return Err(ProbingError::BudgetExceeded { budget: w.budget });
-        }
-        if hyps.is_empty() {
+        if placed.is_empty() {
             return Err(ProbingError::NotIdentified {
                 probes: w.probes.len(),
                 what: "the readings match no member of the known set".into(),
             });
         }
-        // Identified when every consistent hypothesis predicts the same polygon.
-        if let Some(id) = settled(&members, &hyps, &vertices, cur_d, w.tol_match) {
-            let (hm, pose) = id;
-            let mm = &members[hm.m];
-            let mut world: Vec<Point> = mm.w.iter().map(|p| pose.apply(p)).collect();
-            world.reverse();
-            let mut consistent: Vec<(usize, bool)> = hyps
+        // Identified when every consistent hypothesis is the same polygon at the same place.
+        let p0 = &placed[0];
+        if placed.iter().all(|p| p.same_as(p0, 1e3 * fit_tol)) {
+            let mm = &members[p0.m];
+            let mut consistent: Vec<(usize, bool)> = placed
                 .iter()
-                .map(|h| (members[h.m].index, members[h.m].reflected))
+                .map(|p| (members[p.m].index, members[p.m].reflected))
                 .collect();
             consistent.sort_unstable();
             consistent.dedup();
             let n = mm.w.len();
+            let mut world = p0.world.clone();
+            world.reverse();
             return Ok(Identification {
                 index: mm.index,
                 reflected: mm.reflected,
-                pose,
+                pose: p0.pose,
                 vertices: world,
                 probes: std::mem::take(&mut w.probes),
                 bound: 2.0 * n as f64 + 2.0,
                 consistent,
             });
         }
-        // Next edge at the current vertex (Theorem V.5), then its far vertex (Lemma V.4).
-        let v = *vertices.last().expect("a vertex");
-        let phis: Vec<f64> = hyps.iter().map(|h| members[h.m].ext[h.j]).collect();
-        let phi = next_edge_probe(&mut w, v, cur_d, &phis, e_min)?;
-        hyps.retain(|h| (members[h.m].ext[h.j] - phi).abs() <= 1e-6_f64.max(w.tol_match / e_min));
-        if hyps.is_empty() {
+        if k > members.iter().map(|m| m.w.len()).max().unwrap_or(0) {
+            return Err(ProbingError::NotIdentified {
+                probes: w.probes.len(),
+                what: "the walk went round without telling the consistent members apart".into(),
+            });
+        }
+        // Next edge at the current vertex (Theorem V.5), then its far vertex (Lemma V.4), at the
+        // places the surviving hypotheses agree on.
+        let v = p0.vertex(k);
+        let cur_d = (v - p0.vertex(k + p0.world.len() - 1)).normalize();
+        let phis: Vec<f64> = placed.iter().map(|p| p.ext(&members, k)).collect();
+        let seen = w.probes.len();
+        next_edge_probe(&mut w, v, cur_d, &phis, e_min)?;
+        filter(&mut placed, &w.probes[seen..]);
+        if placed.is_empty() {
             continue;
         }
-        let d2 = rotate(cur_d, -phi);
-        let lens: Vec<f64> = hyps.iter().map(|h| members[h.m].len[h.j]).collect();
-        let nexts: Vec<f64> = hyps
-            .iter()
-            .map(|h| {
-                let mm = &members[h.m];
-                mm.ext[(h.j + 1) % mm.w.len()]
-            })
-            .collect();
+        let p0 = &placed[0];
+        let d2 = (p0.vertex(k + 1) - v).normalize();
+        let lens: Vec<f64> = placed.iter().map(|p| p.len(&members, k)).collect();
+        let nexts: Vec<f64> = placed.iter().map(|p| p.ext(&members, k + 1)).collect();
         let s_lo = lens.iter().copied().fold(f64::INFINITY, f64::min);
         let s_hi = lens.iter().copied().fold(0.0, f64::max);
-        let (v2, s) = vertex_probe_multi(&mut w, v, d2, s_lo, s_hi, &lens, &nexts, e_min)?;
-        hyps.retain(|h| (members[h.m].len[h.j] - s).abs() <= w.tol_match);
-        for h in &mut hyps {
-            h.j = (h.j + 1) % members[h.m].w.len();
+        let seen = w.probes.len();
+        vertex_probe_multi(&mut w, v, d2, s_lo, s_hi, &lens, &nexts, e_min)?;
+        filter(&mut placed, &w.probes[seen..]);
+        k += 1;
+    }
+}
+
+/// A hypothesis placed in the world: member `m` with its vertex `j0` at v_1.
+#[derive(Clone, Debug)]
+struct Placed {
+    m: usize,
+    j0: usize,
+    pose: Pose,
+    /// The placed vertices in walk (clockwise) order, from v_1.
+    world: Vec<Point>,
+}
+
+impl Placed {
+    fn new(mm: &Member, m: usize, j0: usize, v1: Point, d: Vector) -> Placed {
+        let n = mm.w.len();
+        let a = mm.w[j0] - mm.w[(j0 + n - 1) % n];
+        let theta = d.y.atan2(d.x) - a.y.atan2(a.x);
+        let rot = Pose::new(0.0, 0.0, theta);
+        let t = v1 - rot.apply(&mm.w[j0]);
+        let pose = Pose::new(t.x, t.y, theta);
+        let world = (0..n).map(|i| pose.apply(&mm.w[(j0 + i) % n])).collect();
+        Placed { m, j0, pose, world }
+    }
+
+    fn vertex(&self, k: usize) -> Point {
+        self.world[k % self.world.len()]
+    }
+
+    /// Exterior angle at walk vertex k.
+    fn ext(&self, members: &[Member], k: usize) -> f64 {
+        let mm = &members[self.m];
+        mm.ext[(self.j0 + k) % mm.w.len()]
+    }
+
+    /// Length of the edge from walk vertex k.
+    fn len(&self, members: &[Member], k: usize) -> f64 {
+        let mm = &members[self.m];
+        mm.len[(self.j0 + k) % mm.w.len()]
+    }
+
+    /// What a probe at x would read if this were the polygon: the distance to its boundary,
+    /// −1 strictly inside (the vertices run clockwise).
+    fn reading(&self, x: Point) -> f64 {
+        let n = self.world.len();
+        let mut inside = true;
+        let mut best = f64::INFINITY;
+        for i in 0..n {
+            let (a, b) = (self.world[i], self.world[(i + 1) % n]);
+            let ab = b - a;
+            if cross(&ab, &(x - a)) >= 0.0 {
+                inside = false;
+            }
+            let t = ((x - a).dot(&ab) / ab.norm_squared()).clamp(0.0, 1.0);
+            best = best.min((x - (a + t * ab)).norm());
         }
-        vertices.push(v2);
-        cur_d = d2;
+        if inside {
+            -1.0
+        } else {
+            best
+        }
+    }
+
+    /// The same polygon at the same place: every vertex of one within `tol` of one of the other.
+    fn same_as(&self, other: &Placed, tol: f64) -> bool {
+        self.world.len() == other.world.len()
+            && self
+                .world
+                .iter()
+                .all(|p| other.world.iter().any(|q| (p - q).norm() <= tol))
     }
 }
 
@@ -321,7 +378,7 @@ fn first_edge(
     e_min: f64,
     psi_max: f64,
     start_angle: f64,
-) -> Result<Start, ProbingError> {
+) -> Result<Vec<Start>, ProbingError> {
     let (dc, rd) = (disk.center, disk.radius);
     let x0 = dc + rd * dir(start_angle);
     let r0 = w.read(x0)?;
@@ -368,17 +425,20 @@ fn first_edge(
     let p01 = circle_circle(x0, r0, x1, r1, 1e-12 * rd)
         .into_iter()
         .min_by(|a, b| (a - dc).norm().total_cmp(&(b - dc).norm()));
+    // Every probe on a probe disk's circle is pushed into that disk (which holds no point of P):
+    // a point computed on ∂P would otherwise round into P half the time and read −1.
+    let nudge = 1e-11 * rd;
     let x2 = tb;
-    let r2 = w.read(x2)?;
+    let r2 = w.read(x2 + nudge * (xb - tb).normalize())?;
     let zero = 1e-9 * rd;
     let out = |q: Point, from: Point| (from - q).normalize();
     if r2 <= zero {
         // (a): L_{0,1} is the first edge.
-        return Ok(Start {
+        return Ok(vec![Start {
             point: x2,
             normal: out(x2, xb),
             vertex: None,
-        });
+        }]);
     }
     let Some(p01) = p01 else {
         return Err(ProbingError::NotIdentified {
@@ -393,15 +453,18 @@ fn first_edge(
     }
     // (c): probe p_{0,1}.
     let x3 = p01;
-    let r3 = w.read(x3)?;
+    let r3 = w.read(x3 + nudge * (((x0.coords + x1.coords) / 2.0 - x3.coords).normalize()))?;
     if r3 <= zero {
         // The vertex p_{0,1}; C_2 touches one of its edges: the tangent from p_{0,1} to C_2.
-        let (point, normal) = tangent_edge(p01, x2, r2, &[x0, x1], &cone)?;
-        return Ok(Start {
-            point,
-            normal,
-            vertex: Some(p01),
-        });
+        let both = tangent_edge(p01, x2, r2, &[x0, x1], &cone)?;
+        return Ok(both
+            .into_iter()
+            .map(|(point, normal)| Start {
+                point,
+                normal,
+                vertex: Some(p01),
+            })
+            .collect());
     }
     // C_3 is tangent to L_{1,2}: the common tangent of the larger disk and C_2 on P's side.
     let l12 = [true, false]
@@ -417,22 +480,22 @@ fn first_edge(
             what: "no common tangent of the second and third probe disks".into(),
         })?;
     let _ = (xs, rs);
-    Ok(Start {
+    Ok(vec![Start {
         point: l12.t2,
         normal: out(l12.t2, x2),
         vertex: None,
-    })
+    }])
 }
 
-/// The edge through a confirmed vertex `v` tangent to the probe disk (c, r): of the two tangents
-/// from `v`, the one along which no earlier probe disk through `v` is entered.
+/// The edges through a confirmed vertex `v` tangent to the probe disk (c, r): both tangents
+/// from `v`, the one along which the earlier probe disks through `v` are least entered first.
 fn tangent_edge(
     v: Point,
     c: Point,
     r: f64,
     others: &[Point],
     cone: &[Vector],
-) -> Result<(Point, Vector), ProbingError> {
+) -> Result<Vec<(Point, Vector)>, ProbingError> {
     let dv = c - v;
     let dist = dv.norm();
     if dist <= r {
@@ -443,7 +506,7 @@ fn tangent_edge(
     }
     let a = (r / dist).asin();
     let base = dv / dist;
-    let mut best: Option<(f64, Point, Vector)> = None;
+    let mut both: Vec<(f64, Point, Vector)> = Vec::new();
     for sgn in [1.0, -1.0] {
         let u = rotate(base, sgn * a);
         let tp = v + u * (dist * a.cos());
@@ -453,13 +516,12 @@ fn tangent_edge(
             .map(|n| u.dot(n))
             .fold(f64::NEG_INFINITY, f64::max);
         let normal = (c - tp).normalize();
-        if best.as_ref().is_none_or(|b| bad < b.0) {
-            best = Some((bad, tp, normal));
-        }
+        both.push((bad, tp, normal));
     }
     let _ = others;
-    let (_, tp, normal) = best.expect("two tangents");
-    Ok((tp, normal))
+    // Both tangents can pass the test; the readings that follow tell them apart.
+    both.sort_by(|a, b| a.0.total_cmp(&b.0));
+    Ok(both.into_iter().map(|(_, tp, n)| (tp, n)).collect())
 }
 
 /// Case (b) of Lemma V.3: a vertex `v` whose normal cone holds `cone`: one probe at distance
@@ -469,7 +531,7 @@ fn edge_at_vertex(
     v: Point,
     cone: &[Vector],
     e_min: f64,
-) -> Result<Start, ProbingError> {
+) -> Result<Vec<Start>, ProbingError> {
     // The extreme pair of normals.
     let mut cone: Vec<Vector> = cone.to_vec();
     for _ in 0..4 {
@@ -492,23 +554,26 @@ fn edge_at_vertex(
         let x = v + delta * wdir;
         let r = w.read(x)?;
         if r <= 1e-12 * delta {
-            return Ok(Start {
+            return Ok(vec![Start {
                 point: x,
                 normal: nb,
                 vertex: Some(v),
-            });
+            }]);
         }
         if (r - delta).abs() <= 1e-9 * delta {
             // Still in the vertex's cone: widen it and try again.
             cone.push((x - v).normalize());
             continue;
         }
-        let (point, normal) = tangent_edge(v, x, r, &[], &cone)?;
-        return Ok(Start {
-            point,
-            normal,
-            vertex: Some(v),
-        });
+        let both = tangent_edge(v, x, r, &[], &cone)?;
+        return Ok(both
+            .into_iter()
+            .map(|(point, normal)| Start {
+                point,
+                normal,
+                vertex: Some(v),
+            })
+            .collect());
     }
     Err(ProbingError::NotIdentified {
         probes: w.probes.len(),
@@ -584,20 +649,28 @@ fn next_edge_probe(
     phis: &[f64],
     e_min: f64,
 ) -> Result<f64, ProbingError> {
-    let hi = phis.iter().copied().fold(f64::INFINITY, f64::min);
-    let lo = phis.iter().copied().fold(f64::NEG_INFINITY, f64::max) - FRAC_PI_2;
-    let mut psi = if lo < hi {
-        (lo.max(0.0) + hi) / 2.0
-    } else {
-        hi / 2.0
-    };
-    if lo < 0.0 && hi > 0.0 {
-        // The paper's choice (the edge's extension) works for every candidate: keep it unless
-        // it would touch the next edge at its very end.
-        psi = 0.0_f64.max(lo + 0.5 * (hi - lo).min(0.2));
-    }
+    // φ, the next edge's exterior angle, is one of the candidates in [lo_phi, ∞). A probe at
+    // v + δ·u, u turned clockwise by ψ from d, lies outside P for ψ < φ, reads the distance to
+    // the next edge's line for φ − π/2 < ψ < φ, and reads δ (v itself) for ψ ≤ φ − π/2.
+    let mut lo_phi = f64::NEG_INFINITY;
     let delta = 0.5 * e_min;
     for _ in 0..8 {
+        let live: Vec<f64> = phis.iter().copied().filter(|&p| p >= lo_phi).collect();
+        let hi = live.iter().copied().fold(f64::INFINITY, f64::min);
+        let lo = live.iter().copied().fold(f64::NEG_INFINITY, f64::max) - FRAC_PI_2;
+        if live.is_empty() {
+            break;
+        }
+        let mut psi = if lo < hi {
+            (lo.max(0.0) + hi) / 2.0
+        } else {
+            hi / 2.0
+        };
+        if lo < 0.0 && hi > 0.0 {
+            // The paper's choice (the edge's extension) works for every candidate: keep it
+            // unless it would touch the next edge at its very end.
+            psi = 0.0_f64.max(lo + 0.5 * (hi - lo).min(0.2));
+        }
         let u = rotate(d, -psi);
         let x = v + delta * u;
         let r = w.read(x)?;
@@ -606,8 +679,8 @@ fn next_edge_probe(
             return Ok(psi);
         }
         if (r - delta).abs() <= 1e-9 * delta {
-            // Nearest to the vertex: the next edge turns more than ψ + π/2.
-            psi = (psi + FRAC_PI_2 + PI) / 2.0;
+            // Nearest to the vertex: the next edge turns by at least ψ + π/2.
+            lo_phi = psi + FRAC_PI_2;
             continue;
         }
         let ratio = (r / delta).clamp(-1.0, 1.0);
@@ -617,48 +690,4 @@ fn next_edge_probe(
         probes: w.probes.len(),
         what: "no probe touched the next edge".into(),
     })
-}
-
-/// If every hypothesis predicts the same polygon from the vertices seen, returns one of them
-/// and its pose.
-fn settled(
-    members: &[Member],
-    hyps: &[Hyp],
-    seen: &[Point],
-    cur_d: Vector,
-    tol: f64,
-) -> Option<(Hyp, Pose)> {
-    let v = *seen.last()?;
-    let mut first: Option<(Hyp, Pose, Vec<Point>)> = None;
-    for h in hyps {
-        let mm = &members[h.m];
-        let n = mm.w.len();
-        // Member vertex h.j is at v, and its incoming edge has direction cur_d.
-        let a = mm.w[h.j] - mm.w[(h.j + n - 1) % n];
-        let theta = cur_d.y.atan2(cur_d.x) - a.y.atan2(a.x);
-        let rot = Pose::new(0.0, 0.0, theta);
-        let t = v - rot.apply(&mm.w[h.j]);
-        let pose = Pose::new(t.x, t.y, theta);
-        let world: Vec<Point> = mm.w.iter().map(|p| pose.apply(p)).collect();
-        match &first {
-            None => first = Some((*h, pose, world)),
-            Some((_, _, w0)) => {
-                if w0.len() != world.len() {
-                    return None;
-                }
-                let far = world
-                    .iter()
-                    .map(|p| {
-                        w0.iter()
-                            .map(|q| (p - q).norm())
-                            .fold(f64::INFINITY, f64::min)
-                    })
-                    .fold(0.0, f64::max);
-                if far > 1e3 * tol {
-                    return None;
-                }
-            }
-        }
-    }
-    first.map(|(h, p, _)| (h, p))
 }

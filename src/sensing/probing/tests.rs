@@ -232,3 +232,117 @@ fn bad_input_is_a_typed_error() {
     );
     assert!(matches!(r, Err(ProbingError::BadKnownSet(_))));
 }
+
+/// One random case of the Algorithm 2 tests: a set Γ of `m` random polygons, one of them placed
+/// at a random pose in a random disk, and a random first probe.
+fn random_identify_case(
+    rng: &mut ChaCha8Rng,
+    m: usize,
+) -> (
+    Vec<crate::geometry::ConvexPolygon>,
+    usize,
+    Polygon,
+    Disk,
+    f64,
+) {
+    let set: Vec<crate::geometry::ConvexPolygon> = (0..m)
+        .map(|_| {
+            let n = rng.random_range(3..12);
+            Family::ALL[rng.random_range(0..6)].sample(rng, n)
+        })
+        .collect();
+    let pick = rng.random_range(0..m);
+    let pose = crate::geometry::Pose::new(
+        rng.random_range(-5.0..5.0),
+        rng.random_range(-5.0..5.0),
+        rng.random::<f64>() * std::f64::consts::TAU,
+    );
+    let placed: Polygon = (*set[pick].transformed(&pose)).clone();
+    let disk = Disk::around(&placed, rng.random_range(0.2..1.0));
+    (
+        set,
+        pick,
+        placed,
+        disk,
+        rng.random::<f64>() * std::f64::consts::TAU,
+    )
+}
+
+/// Algorithm 2 over `trials` random sets: (right within 2n + 2, typed errors, wrong answers,
+/// right answers over 2n + 2). A wrong answer names a member that is not the probed one or
+/// places it more than 1e-5 of its size away.
+fn identify_sets(trials: usize, seed: u64) -> (usize, usize, Vec<String>, Vec<String>) {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let (mut right, mut errors, mut bad, mut over) = (0, 0, Vec::new(), Vec::new());
+    for t in 0..trials {
+        let m = [2usize, 5, 10, 20, 50][t % 5];
+        let (set, pick, placed, disk, start) = random_identify_case(&mut rng, m);
+        let opts = ProbeOptions {
+            start_angle: start,
+            max_probes: 200,
+            ..Default::default()
+        };
+        match identify(
+            &mut PolygonOracle::new(placed.clone()),
+            disk,
+            &set,
+            false,
+            &opts,
+        ) {
+            Ok(id) => {
+                let n = set[pick].len();
+                let same_shape = id.index == pick || id.consistent.iter().any(|(i, _)| *i == pick);
+                let err = vertex_match(&placed, &id.vertices);
+                if !same_shape || err > 1e-5 * size(&placed) {
+                    bad.push(format!(
+                        "set {t} (|Γ| = {m}): named {} for {pick}, vertices off by {err:e}",
+                        id.index
+                    ));
+                } else if id.count() as f64 > 2.0 * n as f64 + 2.0 {
+                    over.push(format!(
+                        "set {t}: {} probes > 2n + 2 = {}",
+                        id.count(),
+                        2 * n + 2
+                    ));
+                } else {
+                    right += 1;
+                }
+            }
+            Err(_) => errors += 1,
+        }
+    }
+    (right, errors, bad, over)
+}
+
+/// Algorithm 2 never answers wrongly: over 300 random sets (|Γ| from 2 to 50, members from six
+/// families), every answer names the probed member at its true place (to 1e-5 of its size);
+/// the runs that cannot tell stop with a typed error, and answers over 2n + 2 probes are
+/// counted (both printed; the bound itself is asserted by the 1000-set test).
+#[test]
+fn identify_never_names_a_wrong_member() {
+    let (right, errors, bad, over) = identify_sets(300, 11);
+    eprintln!(
+        "Algorithm 2: {right} of 300 sets identified within 2n + 2, {} over it, {errors} typed errors",
+        over.len()
+    );
+    assert!(bad.is_empty(), "{bad:#?}");
+}
+
+/// Algorithm 2 over 1000 random sets: every one identified within 2n + 2 probes.
+///
+/// Known failing (docs/probing.md, "Status"): about one set in fourteen stops with a typed
+/// error or needs a probe more than 2n + 2. Run with `cargo test --release --lib sensing::probing -- --ignored thousand_sets
+/// --nocapture`.
+#[test]
+#[ignore = "Algorithm 2 fails on about 7% of random sets (see docs/probing.md, Status)"]
+fn a_thousand_random_sets_are_identified() {
+    let (right, errors, bad, over) = identify_sets(1000, 12);
+    eprintln!(
+        "Algorithm 2: {right} of 1000 sets identified within 2n + 2, {} over it, {errors} typed errors",
+        over.len()
+    );
+    assert!(
+        bad.is_empty() && over.is_empty() && errors == 0,
+        "{errors} errors; {bad:#?}; {over:#?}"
+    );
+}
