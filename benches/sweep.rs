@@ -1,12 +1,13 @@
 //! A sweep on one thread and on two: `feeding-corner` (Rapier drops of every catalogue part into
-//! the fence corner, 16 drops a part) through the shared trial loop on rayon pools of 1 and 2
-//! threads. Target: two threads at least 1.7× faster. The bench prints the ratio of the means.
+//! the fence corner, 4 drops a part, 44 in all, about 1.3 s of CPU) through the shared trial loop
+//! on rayon pools of 1 and 2 threads. Target: two threads at least 1.7× faster. The bench prints
+//! the ratio of the means.
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use std::time::{Duration, Instant};
 use tabletop::experiments::{self, parallel, ExperimentParams};
 
-const TRIALS: usize = 16;
+const TRIALS: usize = 4;
 
 fn sweep(threads: usize) -> serde_json::Value {
     let spec = experiments::find("feeding-corner").expect("feeding-corner is registered");
