@@ -28,8 +28,38 @@ pub fn experiments() -> Vec<ExperimentSpec> {
     ]
 }
 
-/// How long the tray vibrates before it holds still (s).
+/// Length of the vibration's fade (s): [`Vibration`] with its defaults over this time, which
+/// the hold below interrupts.
 pub const VIBRATE_S: f64 = 10.0;
+
+/// The fade level f at which the vibration holds: a shake of 2 × tilt on a tilt of 1.8 ×.
+pub const HOLD_LEVEL: f64 = 0.4;
+
+/// How long the vibration holds at [`HOLD_LEVEL`] (s).
+pub const HOLD_S: f64 = 3.0;
+
+/// The tray's push at step `k` of the vibration: the fade of `shake` down to [`HOLD_LEVEL`],
+/// [`HOLD_S`] seconds at that level, then the rest of the fade; `None` once it is over.
+///
+/// Why the hold: a part near a maximum of U(θ) feels almost no torque from the tilt, and only
+/// the shake moves it away. Its drift grows steeply with the shake (at a shake of 2 × tilt it
+/// leaves the maximum of `random_convex_b` at θ = 4.566 for the minimum in under 0.5 s; at 1 ×
+/// it takes several seconds, at 0.5 × it barely moves), while above about 2.5 × the shake throws
+/// parts back over the maxima. In the plain fade the shake passes the useful level in about a
+/// second and a half; a part still near a maximum then stops in the friction-held band around
+/// it when the shake dies (2 of 200 drops of `random_convex_b`).
+pub fn tray_push(shake: &Vibration, k: usize, dt: f64, rng: &mut ChaCha8Rng) -> Option<Vector> {
+    let at = ((1.0 - HOLD_LEVEL.sqrt()) * shake.steps as f64).round() as usize;
+    let hold = (HOLD_S / dt).round() as usize;
+    // The schedule is the fade of `shake` with its step `at` lasting `hold` steps.
+    let j = match k {
+        k if k < at => k,
+        k if k < at + hold => at,
+        k if k < shake.steps + hold => k - hold,
+        _ => return None,
+    };
+    Some(shake.push(j, rng))
+}
 
 /// One drop's outcome.
 #[derive(Clone, Debug)]
@@ -45,7 +75,7 @@ pub struct Drop {
 /// Drops part `name` of `world` (a corner world) once from a random pose and lets it settle.
 ///
 /// The tray is tilted toward the corner (β = 45°, push `accel`) and vibrated for
-/// [`VIBRATE_S`] seconds ([`Vibration`] with its defaults, which says why), then the plain tilt
+/// [`VIBRATE_S`] + [`HOLD_S`] seconds ([`tray_push`]; [`Vibration`] says why), then the plain tilt
 /// holds the part until it settles, and the tray is levelled (push off) for one second so that
 /// the contacts relax out of the walls. A drop matches an analytic pose within the tolerances
 /// the feeding issue states: 1e-3 rad and 1e-3 of the part's size.
@@ -75,10 +105,12 @@ pub fn drop_once(
         }
     }
     let down = Vector::new(-1.0, -1.0).normalize();
-    let shake = Vibration::new(down * accel, (VIBRATE_S * 240.0) as usize);
-    for k in 0..shake.steps {
-        sim.set_push(0, Some(shake.push(k, rng)));
+    let shake = Vibration::new(down * accel, (VIBRATE_S / sim.dt()).round() as usize);
+    let mut k = 0;
+    while let Some(push) = tray_push(&shake, k, sim.dt(), rng) {
+        sim.set_push(0, Some(push));
         sim.step().map_err(|e| e.to_string())?;
+        k += 1;
     }
     sim.set_push(0, Some(down * accel));
     let (mut slow, mut settled) = (0, false);
@@ -148,7 +180,7 @@ fn run_experiment(p: &ExperimentParams) -> Result<ExperimentResult, ExperimentEr
         rows,
         notes: vec![
             "frictionless fences (combine min), table μ = 0.3, tilt push 4000 mm/s², dt = 1/240 s".into(),
-            "each drop: 10 s of fading vibration (push ×(1+2f) plus a random shake of 5×push×f, f = (1 − t/10 s)²), then the plain push until settled, then 1 s with the tray level".into(),
+            "each drop: 13 s of fading vibration (push ×(1+2f) plus a random shake of 5×push×f, f = (1 − t/10 s)², held 3 s at f = 0.4), then the plain push until settled, then 1 s with the tray level".into(),
             "a drop matches when it rests within 1e-3 rad and 1e-3 of the part size of an analytic pose".into(),
         ],
     })
@@ -226,6 +258,54 @@ fn run_friction(p: &ExperimentParams) -> Result<ExperimentResult, ExperimentErro
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Every analytic pose with a vertex in the corner itself (touching both fences) holds under
+    /// the tilt: the part placed on it, pushed into the corner for 2 s and released for 1 s, is
+    /// still within 1e-3 rad and 1e-3 of its size of that pose. Where the fences' walls met
+    /// along a seam through the corner, the vertex sank into the seam and tilted the part off
+    /// (1.8e-3 rad for pose 2 of `random_nonconvex_b`).
+    #[test]
+    fn a_vertex_pushed_into_the_corner_stays_there() {
+        let world = load_world(&Path::new(env!("CARGO_MANIFEST_DIR")).join("worlds/corner.toml"))
+            .expect("the corner world loads");
+        let down = Vector::new(-1.0, -1.0).normalize() * 4000.0;
+        let mut checked = 0;
+        for def in &world.parts {
+            let size = def.polygon.radius_about_centroid();
+            let cp = corner_stable_poses(&def.polygon, std::f64::consts::FRAC_PI_4).unwrap();
+            for (i, p) in cp.poses.iter().enumerate() {
+                if !p
+                    .contacts
+                    .bottom
+                    .iter()
+                    .any(|v| p.contacts.left.contains(v))
+                {
+                    continue;
+                }
+                let mut sim = SimWorld::new(&world, 1.0 / 240.0).unwrap();
+                let start = Pose::new(p.pose.x + 1e-4, p.pose.y + 1e-4, p.pose.theta);
+                sim.add_part("p", def, start).unwrap();
+                sim.set_push(0, Some(down));
+                for _ in 0..480 {
+                    sim.step().unwrap();
+                }
+                sim.set_push(0, None);
+                for _ in 0..240 {
+                    sim.step().unwrap();
+                }
+                let end = sim.part_pose(0);
+                assert_eq!(
+                    match_pose(&[p.pose], &end, 1e-3, 1e-3 * size),
+                    Some(0),
+                    "{} pose {i} {} ends at {end}",
+                    def.name,
+                    p.pose
+                );
+                checked += 1;
+            }
+        }
+        assert!(checked >= 10, "{checked}");
+    }
 
     /// The Rapier drop test: every shipped part, dropped at random orientations into the
     /// frictionless corner of a vibrated tray, comes to rest within 1e-3 rad and 1e-3 of its size

@@ -2,7 +2,9 @@
 
 use super::convert::{pose_to_rapier, pt_to_rapier, vec_from_rapier, vec_to_rapier};
 use super::support_friction::SupportFriction;
-use crate::geometry::{angle_diff, convex_decomposition, Point, Polygon, Pose, Vector};
+use crate::geometry::{
+    angle_diff, convex_decomposition, point_segment_distance, Point, Polygon, Pose, Vector,
+};
 use crate::scenario::{Combine, PartDef, World};
 use crate::sensing::scene::Scene;
 use rapier2d_f64::prelude as rp;
@@ -148,6 +150,9 @@ fn rule(c: Combine) -> rp::CoefficientCombineRule {
     }
 }
 
+/// An end of a fence closer than this fraction of its thickness to another fence is a joint.
+const JOINT_TOL: f64 = 1e-6;
+
 /// Rapier substeps per step (its `num_solver_iterations`).
 const SUBSTEPS: usize = 8;
 
@@ -190,20 +195,34 @@ impl SimWorld {
         // contact determination every step costs time but ends on the analytic pose.
         phys.integration_parameters.contact_recycling = false;
         let mut fences = Vec::new();
-        for f in &world.fences {
+        for (i, f) in world.fences.iter().enumerate() {
             // The wall behind the working face is a trapezoid that widens by `thickness` past
-            // each end, so two fences meeting at a corner leave no crack between their walls
-            // (a vertex pushed into the corner would otherwise slip into it) while the face
-            // itself keeps its length.
+            // each free end, so that the face keeps its length. At a joint (an end that meets
+            // another fence) the face itself runs on by `thickness`, into the other fence's wall.
+            // Tapering there instead would leave the two walls meeting along a seam through the
+            // corner, and a part vertex pressed into the corner would be inside whichever wall
+            // is nearer across the seam, with a contact normal along the seam, perpendicular to
+            // the push: it sinks into the corner and tilts the part off its stable pose.
             let d = (f.to - f.from).normalize();
             let right = Vector::new(d.y, -d.x);
             let t = f.thickness;
-            let wall = [
-                f.from,
-                f.to,
-                f.to + right * t + d * t,
-                f.from + right * t - d * t,
-            ];
+            // Only where the run-on lies behind the other fence, out of the parts' reach.
+            let joint = |p: &Point, run_on: &Point| {
+                world.fences.iter().enumerate().any(|(j, g)| {
+                    j != i
+                        && point_segment_distance(p, &g.from, &g.to) <= JOINT_TOL * t
+                        && side_of(&g.from, &g.to, run_on) < 0.0
+                })
+            };
+            let from = match f.from - d * t {
+                q if joint(&f.from, &q) => q,
+                _ => f.from,
+            };
+            let to = match f.to + d * t {
+                q if joint(&f.to, &q) => q,
+                _ => f.to,
+            };
+            let wall = [from, to, to + right * t + d * t, from + right * t - d * t];
             let body = if f.movable {
                 rp::RigidBodyBuilder::kinematic_velocity_based()
             } else {

@@ -20,10 +20,10 @@ use tabletop::scenario::{load_scenario, run_scenario, RunOptions};
 const GOLDEN: &[(&str, u64)] = &[
     ("cage_s_convex", 0x6f70_e62c_fa7c_5001),
     ("cage_s_nonconvex", 0xfd8d_180a_3816_b629),
-    ("corner_cones", 0x2906_f4fe_58e8_a9f7),
-    ("corner_detectors", 0xd795_8a46_31e3_63e0),
-    ("corner_drop", 0x9d1d_97fd_d111_b5ed),
-    ("corner_nonconvex", 0x86e7_39ae_b646_f115),
+    ("corner_cones", 0x79d1_bb6b_d3b1_c178),
+    ("corner_detectors", 0xa362_fbc8_7264_64ff),
+    ("corner_drop", 0x659b_be84_ea13_5fe9),
+    ("corner_nonconvex", 0x856e_ae8b_1ff6_9240),
     ("feeder_rectangle", 0xc2e2_0732_daf3_a580),
     ("pusher_square", 0x0f12_7d4d_5c70_35f7),
 ];
