@@ -1,7 +1,8 @@
 //! Benchmarks of the Rapier world: simulated steps per second for one part among 10 disc robots
 //! (target ≥ 20 000), with and without the deforming-cage controller, and simulated seconds per
 //! wall-clock second for one part settling in the fence corner of `worlds/corner.toml` under a
-//! push at a 1/240 s step (target ≥ 1000× real time). Each bench prints the rate it implies.
+//! push at a 1/240 s step (target ≥ 1000× real time), and the same for a part shaken in the
+//! corner by the drop protocol's vibrating tray. Each bench prints the rate it implies.
 
 use criterion::{criterion_group, criterion_main, BatchSize, Criterion};
 use std::path::Path;
@@ -142,12 +143,57 @@ fn bench_corner(c: &mut Criterion) {
     });
 }
 
+/// One simulated second (240 steps) of the drop protocol's vibrating tray with the part already
+/// in the corner: `feeding_corner::tray_push` from 5 s into the vibration (shake 1.8 × tilt).
+fn bench_corner_vibrated(c: &mut Criterion) {
+    use rand::SeedableRng;
+    use tabletop::experiments::feeding_corner::{tray_push, VIBRATE_S};
+    use tabletop::sim::Vibration;
+    let world = load_world(Path::new("worlds/corner.toml")).expect("worlds/corner.toml loads");
+    let def = world
+        .part("l_bracket")
+        .expect("catalogue has l_bracket")
+        .clone();
+    let down = Vector::new(-1.0, -1.0).normalize();
+    let shake = Vibration::new(down * 4000.0, (VIBRATE_S / DT).round() as usize);
+    let start = (5.0 / DT) as usize;
+    let make = || {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(1);
+        let mut sim = SimWorld::new(&world, DT).unwrap();
+        sim.add_part("p", &def, Pose::new(40.0, 40.0, 0.3)).unwrap();
+        for k in 0..start {
+            sim.set_push(0, tray_push(&shake, k, DT, &mut rng));
+            sim.step().unwrap();
+        }
+        (sim, rng)
+    };
+    let run = |(mut sim, mut rng): (SimWorld, rand_chacha::ChaCha8Rng)| {
+        for k in start..start + 240 {
+            sim.set_push(0, tray_push(&shake, k, DT, &mut rng));
+            sim.step().unwrap();
+        }
+        (sim, rng)
+    };
+    let mut state = Some(make());
+    let d = measure(
+        &mut || {
+            let s = state.take().unwrap_or_else(make);
+            state = Some(run(s));
+        },
+        240.0,
+    );
+    report("corner, vibrated tray (1 s simulated)", d, 240.0);
+    c.bench_function("sim/corner_vibrated_1s_simulated", |b| {
+        b.iter_batched(make, run, BatchSize::LargeInput)
+    });
+}
+
 criterion_group! {
     name = benches;
     config = Criterion::default()
         .sample_size(20)
         .measurement_time(Duration::from_secs(3))
         .warm_up_time(Duration::from_secs(1));
-    targets = bench_ten_robots, bench_corner
+    targets = bench_ten_robots, bench_corner, bench_corner_vibrated
 }
 criterion_main!(benches);

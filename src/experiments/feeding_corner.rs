@@ -29,8 +29,11 @@ pub fn experiments() -> Vec<ExperimentSpec> {
 }
 
 /// Length of the vibration's fade (s): [`Vibration`] with its defaults over this time, which
-/// the hold below interrupts.
-pub const VIBRATE_S: f64 = 10.0;
+/// the hold below interrupts. A 10 s fade with the hold still left about 3 of 1000 drops of
+/// `random_nonconvex_b` on the shallow slopes around its maxima (|U′| under 0.2 of its size),
+/// which a part can still hop under a shake of 1–1.5 × tilt late in the fade and then not
+/// leave; the 20 s fade left none of 1200.
+pub const VIBRATE_S: f64 = 20.0;
 
 /// The fade level f at which the vibration holds: a shake of 2 × tilt on a tilt of 1.8 ×.
 pub const HOLD_LEVEL: f64 = 0.4;
@@ -180,7 +183,7 @@ fn run_experiment(p: &ExperimentParams) -> Result<ExperimentResult, ExperimentEr
         rows,
         notes: vec![
             "frictionless fences (combine min), table μ = 0.3, tilt push 4000 mm/s², dt = 1/240 s".into(),
-            "each drop: 13 s of fading vibration (push ×(1+2f) plus a random shake of 5×push×f, f = (1 − t/10 s)², held 3 s at f = 0.4), then the plain push until settled, then 1 s with the tray level".into(),
+            "each drop: 23 s of fading vibration (push ×(1+2f) plus a random shake of 5×push×f, f = (1 − t/20 s)², held 3 s at f = 0.4), then the plain push until settled, then 1 s with the tray level".into(),
             "a drop matches when it rests within 1e-3 rad and 1e-3 of the part size of an analytic pose".into(),
         ],
     })

@@ -153,8 +153,10 @@ fn rule(c: Combine) -> rp::CoefficientCombineRule {
 /// An end of a fence closer than this fraction of its thickness to another fence is a joint.
 const JOINT_TOL: f64 = 1e-6;
 
-/// Rapier substeps per step (its `num_solver_iterations`).
-const SUBSTEPS: usize = 8;
+/// Rapier substeps per step (its `num_solver_iterations`). The solver's cost grows with them
+/// (one part in the corner: 2 substeps step 1.9 times as fast as 8), and 2 are enough for the
+/// corner drops to end on the analytic poses (docs/feeding.md, "Speed").
+const SUBSTEPS: usize = 2;
 
 impl SimWorld {
     /// Builds the static part of a world (table, fences, pushers, conveyors) with timestep `dt`.

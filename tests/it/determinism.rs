@@ -18,14 +18,14 @@ use tabletop::scenario::{load_scenario, run_scenario, RunOptions};
 /// The committed hash of each scenario's final transforms ([`transforms_hash`]), by scenario
 /// name, in name order.
 const GOLDEN: &[(&str, u64)] = &[
-    ("cage_s_convex", 0x6f70_e62c_fa7c_5001),
-    ("cage_s_nonconvex", 0xfd8d_180a_3816_b629),
-    ("corner_cones", 0x79d1_bb6b_d3b1_c178),
-    ("corner_detectors", 0xa362_fbc8_7264_64ff),
-    ("corner_drop", 0x659b_be84_ea13_5fe9),
-    ("corner_nonconvex", 0x856e_ae8b_1ff6_9240),
-    ("feeder_rectangle", 0xc2e2_0732_daf3_a580),
-    ("pusher_square", 0x0f12_7d4d_5c70_35f7),
+    ("cage_s_convex", 0xa973_7d51_3a90_899c),
+    ("cage_s_nonconvex", 0x7901_63b8_937d_8b65),
+    ("corner_cones", 0x2264_8733_21bc_eae9),
+    ("corner_detectors", 0x7477_e6b7_40e0_b31a),
+    ("corner_drop", 0x3a31_0362_8cf4_7aa4),
+    ("corner_nonconvex", 0x2767_748d_bdc3_7649),
+    ("feeder_rectangle", 0x1cab_b005_b207_b21e),
+    ("pusher_square", 0x971f_4035_120b_85c3),
 ];
 
 /// FNV-1a over the bit patterns of every part's final (x, y, θ), in placement order.
