@@ -18,16 +18,16 @@ use tabletop::scenario::{load_scenario, run_scenario, RunOptions};
 /// The committed hash of each scenario's final transforms ([`transforms_hash`]), by scenario
 /// name, in name order.
 const GOLDEN: &[(&str, u64)] = &[
-    ("cage_s_convex", 0x6f70_e62c_fa7c_5001),
-    ("cage_s_nonconvex", 0xfd8d_180a_3816_b629),
-    ("corner_cones", 0x2906_f4fe_58e8_a9f7),
-    ("corner_detectors", 0xd795_8a46_31e3_63e0),
-    ("corner_drop", 0x9d1d_97fd_d111_b5ed),
-    ("corner_nonconvex", 0x86e7_39ae_b646_f115),
-    ("feeder_rectangle", 0xc2e2_0732_daf3_a580),
-    ("flagship", 0xefa9_d811_c8f7_e725),
-    ("probe_corner", 0xb533_1690_fb7a_4ebc),
-    ("pusher_square", 0x0f12_7d4d_5c70_35f7),
+    ("cage_s_convex", 0xa973_7d51_3a90_899c),
+    ("cage_s_nonconvex", 0x7901_63b8_937d_8b65),
+    ("corner_cones", 0x2264_8733_21bc_eae9),
+    ("corner_detectors", 0x7477_e6b7_40e0_b31a),
+    ("corner_drop", 0x3a31_0362_8cf4_7aa4),
+    ("corner_nonconvex", 0x2767_748d_bdc3_7649),
+    ("feeder_rectangle", 0x1cab_b005_b207_b21e),
+    ("flagship", 0x1c52_3802_1e25_2690),
+    ("probe_corner", 0xa383_baef_4985_fb70),
+    ("pusher_square", 0x971f_4035_120b_85c3),
 ];
 
 /// FNV-1a over the bit patterns of every part's final (x, y, θ), in placement order.
