@@ -30,7 +30,7 @@ fn detector_schema() -> Value {
 }
 
 /// The topic of a detector set's readings together: one message each time `identify_points`
-/// reads its detectors (each reading is also on [`DETECTORS_TOPIC`]).
+/// reads its detectors (each reading is also on `/detectors`).
 pub const DETECTOR_SET_TOPIC: &str = "/sensors/detectors";
 /// The schema name of a message on [`DETECTOR_SET_TOPIC`].
 pub const DETECTOR_SET_SCHEMA: &str = "tabletop.DetectorSet";
