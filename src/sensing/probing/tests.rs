@@ -308,7 +308,12 @@ fn identify_sets(trials: usize, seed: u64) -> (usize, usize, Vec<String>, Vec<St
                     right += 1;
                 }
             }
-            Err(_) => errors += 1,
+            Err(e) => {
+                errors += 1;
+                if std::env::var_os("ID_ERRORS").is_some() {
+                    eprintln!("set {t} (|Γ| = {m}, n = {}): {e}", set[pick].len());
+                }
+            }
         }
     }
     (right, errors, bad, over)
@@ -331,8 +336,8 @@ fn identify_never_names_a_wrong_member() {
 /// Algorithm 2 over 1000 random sets: every one identified within 2n + 2 probes.
 ///
 /// Known failing (docs/probing.md, "Status"): about one set in fourteen stops with a typed
-/// error or needs a probe more than 2n + 2. Run with `cargo test --release --lib sensing::probing -- --ignored thousand_sets
-/// --nocapture`.
+/// error or needs one probe more than 2n + 2. Run with `cargo test --release --lib
+/// sensing::probing -- --ignored a_thousand --nocapture` (`ID_ERRORS=1` prints each error).
 #[test]
 #[ignore = "Algorithm 2 fails on about 7% of random sets (see docs/probing.md, Status)"]
 fn a_thousand_random_sets_are_identified() {
