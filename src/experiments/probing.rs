@@ -4,8 +4,8 @@
 use super::{parallel, ExperimentError, ExperimentParams, ExperimentResult, ExperimentSpec};
 use crate::geometry::ConvexPolygon;
 use crate::sensing::probing::{
-    acute_angles, identify, probe_bound, reconstruct, Disk, Family, PolygonOracle, ProbeOptions,
-    Strategy,
+    acute_angles, identify, probe_bound, reconstruct, vertex_mismatch, Disk, Family, PolygonOracle,
+    ProbeOptions, Strategy,
 };
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -63,13 +63,8 @@ fn reconstruct_run(rng: &mut ChaCha8Rng, fam: Family, n: usize) -> ProbeRun {
     // polygon's size and back.
     let wrong = result.as_ref().is_some_and(|r| {
         let (lo, hi) = poly.aabb();
-        let tol = 1e-7 * (hi - lo).norm();
-        let near = |a: &[crate::geometry::Point], b: &[crate::geometry::Point]| {
-            a.iter().all(|p| b.iter().any(|q| (p - q).norm() <= tol))
-        };
         r.vertices.len() != poly.len()
-            || !near(poly.vertices(), &r.vertices)
-            || !near(&r.vertices, poly.vertices())
+            || vertex_mismatch(poly.vertices(), &r.vertices) > 1e-7 * (hi - lo).norm()
     });
     let query_only = ProbeOptions {
         strategy: Strategy::QueryOnly,

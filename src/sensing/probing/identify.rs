@@ -3,7 +3,7 @@
 
 use super::kit::{circle_circle, dir, outer_tangent, rot90, rot_cw};
 use super::{Disk, ProbeOptions, ProbeOracle, ProbeRecord, ProbingError};
-use crate::geometry::{cross, ConvexPolygon, Point, Pose, Vector};
+use crate::geometry::{cross, Containment, ConvexPolygon, Point, Polygon, Pose, Vector};
 use std::f64::consts::{FRAC_PI_2, PI};
 
 /// The result of [`identify`].
@@ -177,7 +177,7 @@ pub fn identify(
         };
         for (mi, mm) in members.iter().enumerate() {
             for j in 0..mm.w.len() {
-                placed.push(Placed::new(mm, mi, j, v1, d));
+                placed.extend(Placed::new(mm, mi, j, v1, d));
             }
         }
     }
@@ -242,10 +242,8 @@ pub fn identify(
         let d2 = (p0.vertex(k + 1) - v).normalize();
         let lens: Vec<f64> = placed.iter().map(|p| p.len(&members, k)).collect();
         let nexts: Vec<f64> = placed.iter().map(|p| p.ext(&members, k + 1)).collect();
-        let s_lo = lens.iter().copied().fold(f64::INFINITY, f64::min);
-        let s_hi = lens.iter().copied().fold(0.0, f64::max);
         let seen = w.probes.len();
-        vertex_probe_multi(&mut w, v, d2, s_lo, s_hi, &lens, &nexts, e_min)?;
+        vertex_probe_multi(&mut w, v, d2, &lens, &nexts, e_min)?;
         filter(&mut placed, &w.probes[seen..]);
         k += 1;
     }
@@ -259,18 +257,28 @@ struct Placed {
     pose: Pose,
     /// The placed vertices in walk (clockwise) order, from v_1.
     world: Vec<Point>,
+    /// The same polygon, for its readings.
+    shape: Polygon,
 }
 
 impl Placed {
-    fn new(mm: &Member, m: usize, j0: usize, v1: Point, d: Vector) -> Placed {
+    /// `None` if rounding made the placed polygon degenerate.
+    fn new(mm: &Member, m: usize, j0: usize, v1: Point, d: Vector) -> Option<Placed> {
         let n = mm.w.len();
         let a = mm.w[j0] - mm.w[(j0 + n - 1) % n];
         let theta = d.y.atan2(d.x) - a.y.atan2(a.x);
         let rot = Pose::new(0.0, 0.0, theta);
         let t = v1 - rot.apply(&mm.w[j0]);
         let pose = Pose::new(t.x, t.y, theta);
-        let world = (0..n).map(|i| pose.apply(&mm.w[(j0 + i) % n])).collect();
-        Placed { m, j0, pose, world }
+        let world: Vec<Point> = (0..n).map(|i| pose.apply(&mm.w[(j0 + i) % n])).collect();
+        let shape = Polygon::new(world.clone()).ok()?;
+        Some(Placed {
+            m,
+            j0,
+            pose,
+            world,
+            shape,
+        })
     }
 
     fn vertex(&self, k: usize) -> Point {
@@ -290,24 +298,12 @@ impl Placed {
     }
 
     /// What a probe at x would read if this were the polygon: the distance to its boundary,
-    /// −1 strictly inside (the vertices run clockwise).
+    /// −1 strictly inside.
     fn reading(&self, x: Point) -> f64 {
-        let n = self.world.len();
-        let mut inside = true;
-        let mut best = f64::INFINITY;
-        for i in 0..n {
-            let (a, b) = (self.world[i], self.world[(i + 1) % n]);
-            let ab = b - a;
-            if cross(&ab, &(x - a)) >= 0.0 {
-                inside = false;
-            }
-            let t = ((x - a).dot(&ab) / ab.norm_squared()).clamp(0.0, 1.0);
-            best = best.min((x - (a + t * ab)).norm());
-        }
-        if inside {
+        if self.shape.containment(&x) == Containment::Inside {
             -1.0
         } else {
-            best
+            self.shape.boundary_distance(&x)
         }
     }
 
@@ -611,18 +607,18 @@ fn vertex_probe(
     Ok((base + s * d, s))
 }
 
-/// Lemma V.4 with finitely many candidates (lengths `lens`, next exterior angles `nexts`).
-#[allow(clippy::too_many_arguments)]
+/// Lemma V.4 with finitely many candidates (lengths `lens`, next exterior angles `nexts`): one
+/// probe from where every candidate next vertex is the nearest point of P. The reading is
+/// judged by the caller, against each hypothesis.
 fn vertex_probe_multi(
     w: &mut Walker,
     base: Point,
     d: Vector,
-    s_lo: f64,
-    s_hi: f64,
     lens: &[f64],
     nexts: &[f64],
     e_min: f64,
-) -> Result<(Point, f64), ProbingError> {
+) -> Result<(), ProbingError> {
+    let s_hi = lens.iter().copied().fold(0.0, f64::max);
     let mut lam: f64 = 0.0;
     for (&s, &p) in lens.iter().zip(nexts) {
         if p < FRAC_PI_2 {
@@ -630,25 +626,21 @@ fn vertex_probe_multi(
         }
     }
     let lam = lam + 0.25 * e_min;
-    let _ = s_lo;
-    let m = rot90(d);
-    let x = base + s_hi * d + lam * m;
-    let r = w.read(x)?;
-    let q = (r * r - lam * lam).max(0.0).sqrt();
-    let s = s_hi - q;
-    Ok((base + s * d, s))
+    w.read(base + s_hi * d + lam * rot90(d))?;
+    Ok(())
 }
 
 /// Theorem V.5: one probe at distance e_min/2 from vertex `v`, turned clockwise from the
-/// extension of the current edge `d` by ψ (see [`identify`]'s decision), touches the next edge;
-/// returns its exterior angle φ.
+/// extension of the current edge `d` by ψ (see [`identify`]'s decision), touches the next edge
+/// (a second one if the first reads the vertex itself). The readings are judged by the caller,
+/// against each hypothesis.
 fn next_edge_probe(
     w: &mut Walker,
     v: Point,
     d: Vector,
     phis: &[f64],
     e_min: f64,
-) -> Result<f64, ProbingError> {
+) -> Result<(), ProbingError> {
     // φ, the next edge's exterior angle, is one of the candidates in [lo_phi, ∞). A probe at
     // v + δ·u, u turned clockwise by ψ from d, lies outside P for ψ < φ, reads the distance to
     // the next edge's line for φ − π/2 < ψ < φ, and reads δ (v itself) for ψ ≤ φ − π/2.
@@ -674,17 +666,13 @@ fn next_edge_probe(
         let u = rotate(d, -psi);
         let x = v + delta * u;
         let r = w.read(x)?;
-        if r <= 1e-12 * delta {
-            // The probe is on the next edge's line.
-            return Ok(psi);
-        }
         if (r - delta).abs() <= 1e-9 * delta {
             // Nearest to the vertex: the next edge turns by at least ψ + π/2.
             lo_phi = psi + FRAC_PI_2;
             continue;
         }
-        let ratio = (r / delta).clamp(-1.0, 1.0);
-        return Ok(psi + ratio.asin());
+        // On the next edge's line (a zero reading) or nearest to a point of the next edge.
+        return Ok(());
     }
     Err(ProbingError::NotIdentified {
         probes: w.probes.len(),

@@ -22,6 +22,7 @@ pub use families::Family;
 pub use identify::{identify, Identification};
 pub use options::{ProbeOptions, Strategy, Tolerances};
 pub use oracle::{NoisyOracle, PolygonOracle, ProbeOracle, ProbeRecord, RecordingOracle};
+pub(crate) use reconstruct::vertex_mismatch;
 pub use reconstruct::{acute_angles, probe_bound, reconstruct, FigureState, Reconstruction};
 
 #[cfg(test)]

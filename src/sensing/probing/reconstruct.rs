@@ -90,6 +90,21 @@ pub fn acute_angles(vs: &[Point]) -> usize {
         .count()
 }
 
+/// The largest distance from a vertex of either list to the nearest vertex of the other: how far
+/// a reconstruction's vertices are from the true ones (∞ when one list is empty).
+pub(crate) fn vertex_mismatch(a: &[Point], b: &[Point]) -> f64 {
+    let one_way = |a: &[Point], b: &[Point]| {
+        a.iter()
+            .map(|p| {
+                b.iter()
+                    .map(|q| (p - q).norm())
+                    .fold(f64::INFINITY, f64::min)
+            })
+            .fold(0.0, f64::max)
+    };
+    one_way(a, b).max(one_way(b, a))
+}
+
 /// Determines an unknown convex polygon P ⊂ Int(D) from proximity probes: Algorithm 1 of Adler,
 /// Panahi, van der Stappen & Goldberg ("Efficient Proximity Probing Algorithms for Metrology",
 /// §III), within 3.5n + k + 2 probes (Theorem IV.9).
@@ -790,28 +805,34 @@ impl Run<'_> {
         if j == k {
             return Ok(None);
         }
-        let (a, b) = (self.e[j].clone(), self.e[k].clone());
+        // Only the geometry is read here; k's other knowledge moves to j if they merge.
+        let ((ac, ar), (bc, br)) = ((self.e[j].c, self.e[j].r), (self.e[k].c, self.e[k].r));
         let tol = self.tol;
-        match (a.is_point(), b.is_point()) {
+        match (ar == 0.0, br == 0.0) {
             (true, true) => {
-                if (a.c - b.c).norm() > tol.point {
+                if (ac - bc).norm() > tol.point {
                     return Ok(None);
                 }
                 // One point of ∂P: j keeps the union of what both knew.
-                self.e[j].zero += b.zero;
-                self.e[j].tn.extend(b.tn.iter().copied());
-                self.e[j].vertex |= b.vertex;
-                if let Some((lo, hi)) = b.lines {
+                let tn = std::mem::take(&mut self.e[k].tn);
+                let (zero, vertex, lines, joined) = {
+                    let b = &self.e[k];
+                    (b.zero, b.vertex, b.lines, b.joined)
+                };
+                self.e[j].zero += zero;
+                self.e[j].tn.extend(tn);
+                self.e[j].vertex |= vertex;
+                if let Some((lo, hi)) = lines {
                     self.add_normal(j, lo);
                     self.add_normal(j, hi);
                 }
                 // The link j → k vanishes; k's link to its successor is now j's.
-                self.e[j].joined = b.joined;
+                self.e[j].joined = joined;
                 self.unlink(k);
                 Ok(Some(vec![j, self.prev(j), self.next(j)]))
             }
             (true, false) | (false, true) => {
-                let (p, d) = if a.is_point() { (j, k) } else { (k, j) };
+                let (p, d) = if ar == 0.0 { (j, k) } else { (k, j) };
                 let (pc, dc, dr) = (self.e[p].c, self.e[d].c, self.e[d].r);
                 let delta = (pc - dc).norm() - dr;
                 if delta < -tol.zero {
@@ -832,8 +853,8 @@ impl Run<'_> {
                 Ok(Some(vec![p, self.prev(p), self.next(p)]))
             }
             (false, false) => {
-                let l = (a.c - b.c).norm();
-                let (small, big) = if a.r <= b.r { (j, k) } else { (k, j) };
+                let l = (ac - bc).norm();
+                let (small, big) = if ar <= br { (j, k) } else { (k, j) };
                 let (sc, sr, bc, br) = (
                     self.e[small].c,
                     self.e[small].r,

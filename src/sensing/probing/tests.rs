@@ -8,26 +8,7 @@ use rand_chacha::ChaCha8Rng;
 
 /// Largest distance from a true vertex to the nearest reconstructed one and back.
 fn vertex_match(truth: &Polygon, got: &[Point]) -> f64 {
-    let a = truth
-        .vertices()
-        .iter()
-        .map(|v| {
-            got.iter()
-                .map(|w| (w - v).norm())
-                .fold(f64::INFINITY, f64::min)
-        })
-        .fold(0.0, f64::max);
-    let b = got
-        .iter()
-        .map(|w| {
-            truth
-                .vertices()
-                .iter()
-                .map(|v| (w - v).norm())
-                .fold(f64::INFINITY, f64::min)
-        })
-        .fold(0.0, f64::max);
-    a.max(b)
+    vertex_mismatch(truth.vertices(), got)
 }
 
 pub(crate) fn size(p: &Polygon) -> f64 {
