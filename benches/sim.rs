@@ -102,7 +102,9 @@ fn bench_ten_robots(c: &mut Criterion) {
     });
 }
 
-/// One simulated second (240 steps) of a part pushed into the corner from 100 mm away.
+/// One simulated second (240 steps) of a part pushed into the corner from 100 mm away: it
+/// arrives after 0.3 s, stops, and the world is put to rest at about 0.65 s (`SimWorld`'s rest
+/// detection). `…_every_step` is the same second with rest detection off.
 fn bench_corner(c: &mut Criterion) {
     let world = load_world(Path::new("worlds/corner.toml")).expect("worlds/corner.toml loads");
     let def = world
@@ -128,10 +130,26 @@ fn bench_corner(c: &mut Criterion) {
         },
         240.0,
     );
-    report("corner settle (1 s simulated)", d, 240.0);
+    report("corner, kept on after its first second (at rest)", d, 240.0);
     c.bench_function("sim/corner_settle_1s_simulated", |b| {
         b.iter_batched(
             make,
+            |mut sim| {
+                for _ in 0..240 {
+                    sim.step().unwrap();
+                }
+                sim
+            },
+            BatchSize::LargeInput,
+        )
+    });
+    c.bench_function("sim/corner_settle_1s_simulated_every_step", |b| {
+        b.iter_batched(
+            || {
+                let mut sim = make();
+                sim.set_rest_detection(false);
+                sim
+            },
             |mut sim| {
                 for _ in 0..240 {
                     sim.step().unwrap();

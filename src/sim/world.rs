@@ -101,6 +101,8 @@ pub struct SimPart {
     fence_side: Vec<f64>,
     extra_force: Vector,
     extra_torque: f64,
+    /// Radius about the centre of mass, the scale of rest detection.
+    radius: f64,
 }
 
 struct SimFence {
@@ -139,7 +141,44 @@ pub struct SimWorld {
     sites: Vec<(String, Point)>,
     dt: f64,
     steps: u64,
+    rest: Rest,
 }
+
+/// Rest detection: the whole world's step is skipped while nothing in it moves.
+///
+/// After every real step each part's motion is bounded by the largest displacement of any of its
+/// points, both from where it stood when it last started standing still (|Δc| + r·|Δθ|, with r
+/// its radius about the centre of mass) and over one step at its current velocities
+/// ((|v| + r·|ω|)·dt). When both stay at or below [`REST_DISPLACEMENT`] × r for every part for
+/// [`REST_TIME`] seconds, while every kinematic body (robot, pusher, movable fence) stands
+/// still, the world is at rest: the state is a fixed point of the step, and further steps only
+/// advance the clock. Measuring from the window's start rather than step by step keeps a slow
+/// steady drift (a part carried by a slow belt, say) from passing for rest. Any change of input ends the
+/// rest before the next step runs: a new push, a disturbance, a kinematic velocity, an added
+/// part or robot. Like sleeping in Box2D or Rapier, but for the world as a whole, so that a
+/// part at rest is never left asleep while something else moves towards it.
+#[derive(Clone, Debug)]
+struct Rest {
+    enabled: bool,
+    /// Consecutive quiet steps so far.
+    quiet: usize,
+    asleep: bool,
+    /// Each part's pose when the current quiet window began.
+    anchor: Vec<Pose>,
+    /// Each part's push when the world came to rest.
+    pushes: Vec<Option<Vector>>,
+}
+
+/// Largest displacement of a part's points, as a fraction of the part's radius, that still
+/// counts as standing still (see [`Rest`]). Rapier's position correction keeps a part
+/// that has stopped against a fence creeping out of the fence for a while after its velocity is
+/// zero, by a geometrically shrinking amount; at 1e-6 r per step what is left of that creep is
+/// a few 1e-6 r in all, three orders below the 1e-3 r to which resting poses are compared with
+/// the analytic ones (docs/feeding.md, "Speed").
+pub const REST_DISPLACEMENT: f64 = 1e-5;
+
+/// How long (s) every part must stand still before the world is put to rest.
+pub const REST_TIME: f64 = 0.1;
 
 fn rule(c: Combine) -> rp::CoefficientCombineRule {
     match c {
@@ -289,13 +328,20 @@ impl SimWorld {
                 .collect(),
             dt,
             steps: 0,
+            rest: Rest {
+                enabled: true,
+                quiet: 0,
+                asleep: false,
+                anchor: Vec::new(),
+                pushes: Vec::new(),
+            },
         })
     }
 
     /// Places a dynamic part. Its collider is the polygon (convex) or a convex decomposition of
     /// it (non-convex); its mass properties are those of the true polygon (area centroid,
-    /// polar moment) at the definition's density. Sleeping is off: settling is detected by the
-    /// run, not by Rapier.
+    /// polar moment) at the definition's density. Rapier's own sleeping is off; the world as a
+    /// whole rests instead (see [`REST_DISPLACEMENT`]).
     pub fn add_part(&mut self, name: &str, def: &PartDef, pose: Pose) -> Result<usize, SimError> {
         if self.parts.iter().any(|p| p.name == name) {
             return Err(SimError::DuplicatePart(name.into()));
@@ -406,7 +452,10 @@ impl SimWorld {
             fence_side,
             extra_force: Vector::zeros(),
             extra_torque: 0.0,
+            radius: def.polygon.radius_about_centroid(),
         });
+        self.rest.anchor.push(pose);
+        self.wake();
         Ok(self.parts.len() - 1)
     }
 
@@ -497,6 +546,7 @@ impl SimWorld {
             .colliders
             .insert_with_parent(col, h, &mut self.phys.bodies);
         self.robots.push(SimRobot { radius, handle: h });
+        self.wake();
         self.robots.len() - 1
     }
 
@@ -564,6 +614,73 @@ impl SimWorld {
             .collect()
     }
 
+    /// Turns rest detection (see [`REST_DISPLACEMENT`]) on or off; it is on by default. Off,
+    /// every step runs Rapier, which is what a comparison of the two needs.
+    pub fn set_rest_detection(&mut self, on: bool) {
+        self.rest.enabled = on;
+        self.wake();
+    }
+
+    /// Whether the world is at rest: every part has stood still for [`REST_TIME`] and nothing
+    /// has changed since, so that steps only advance the clock.
+    pub fn at_rest(&self) -> bool {
+        self.rest.asleep
+    }
+
+    fn wake(&mut self) {
+        self.rest.quiet = 0;
+        self.rest.asleep = false;
+    }
+
+    /// Whether anything an input can change has changed since the world came to rest: a push,
+    /// a pending disturbance, a kinematic body's velocity.
+    fn inputs_changed(&self) -> bool {
+        self.parts
+            .iter()
+            .zip(&self.rest.pushes)
+            .any(|(p, q)| p.push != *q || p.extra_force != Vector::zeros() || p.extra_torque != 0.0)
+            || self.kinematic_moving()
+    }
+
+    fn kinematic_moving(&self) -> bool {
+        let moving = |h: rp::RigidBodyHandle| {
+            let b = &self.phys.bodies[h];
+            b.linvel() != rp::Vector::ZERO || b.angvel() != 0.0
+        };
+        self.robots.iter().any(|r| moving(r.handle))
+            || self.pushers.iter().any(|p| moving(p.handle))
+            || self.fences.iter().filter_map(|f| f.handle).any(moving)
+    }
+
+    /// After a real step: counts quiet steps and puts the world to rest after [`REST_TIME`].
+    fn update_rest(&mut self) {
+        let dt = self.dt;
+        let mut quiet = self.rest.enabled && !self.kinematic_moving();
+        for k in 0..self.parts.len() {
+            let pose = self.part_pose(k);
+            let (v, w) = self.part_velocity(k);
+            let p = &self.parts[k];
+            let from = self.rest.anchor[k];
+            let r = p.radius;
+            let moved = (pose.apply(&p.com_local) - from.apply(&p.com_local)).norm()
+                + r * (pose.theta - from.theta).abs();
+            let speed = (v.norm() + r * w.abs()) * dt;
+            quiet &= moved.max(speed) <= REST_DISPLACEMENT * r;
+        }
+        if quiet {
+            self.rest.quiet += 1;
+        } else {
+            self.rest.quiet = 0;
+            for k in 0..self.parts.len() {
+                self.rest.anchor[k] = self.part_pose(k);
+            }
+        }
+        if self.rest.quiet as f64 * dt >= REST_TIME {
+            self.rest.asleep = true;
+            self.rest.pushes = self.parts.iter().map(|p| p.push).collect();
+        }
+    }
+
     /// Simulation time (s).
     pub fn time(&self) -> f64 {
         self.steps as f64 * self.dt
@@ -591,6 +708,13 @@ impl SimWorld {
     /// Advances one timestep: applies pushes, disturbances and support friction, steps Rapier,
     /// then checks every part for a non-finite state, leaving the table, or passing a fence.
     pub fn step(&mut self) -> Result<(), SimFault> {
+        if self.rest.asleep {
+            if !self.inputs_changed() {
+                self.steps += 1;
+                return Ok(());
+            }
+            self.wake();
+        }
         let t = self.time();
         for p in &mut self.parts {
             let ext = p.push.map_or(Vector::zeros(), |a| a * p.mass) + p.extra_force;
@@ -647,6 +771,7 @@ impl SimWorld {
                 }
             }
         }
+        self.update_rest();
         Ok(())
     }
 
@@ -770,4 +895,165 @@ fn segment_hits_polygon(a: &Point, b: &Point, poly: &Polygon) -> bool {
             && o3 != Orientation::Collinear
             && o4 != Orientation::Collinear
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scenario::{load_world, ConveyorDef};
+    use rand::{Rng, SeedableRng};
+    use std::path::Path;
+
+    fn corner() -> World {
+        load_world(&Path::new(env!("CARGO_MANIFEST_DIR")).join("worlds/corner.toml"))
+            .expect("the corner world loads")
+    }
+
+    const DT: f64 = 1.0 / 240.0;
+
+    /// `def` dropped at `pose` and pushed at 45° into the corner for `steps` steps, with rest
+    /// detection on or off.
+    fn pushed(world: &World, def: &PartDef, pose: Pose, steps: usize, rest: bool) -> SimWorld {
+        let mut sim = SimWorld::new(world, DT).unwrap();
+        sim.set_rest_detection(rest);
+        sim.add_part("p", def, pose).unwrap();
+        sim.set_push(0, Some(Vector::new(-1.0, -1.0).normalize() * 4000.0));
+        for _ in 0..steps {
+            sim.step().unwrap();
+        }
+        sim
+    }
+
+    /// The oracle is Rapier itself: every part of the corner world, dropped at random poses and
+    /// pushed into the corner, ends at rest within 1e-3 of its size and 1e-3 rad (the tolerance
+    /// to which resting poses are matched with the analytic ones) of where the same run with
+    /// every step simulated leaves it. Most differ by a few 1e-6 or less; the largest gaps, about
+    /// 1.7e-4, come from the simulated run: its position correction can jump a part that has
+    /// stood still for a second (docs/feeding.md, "Speed").
+    #[test]
+    fn resting_leaves_each_part_where_every_step_would() {
+        let world = corner();
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
+        let mut rested = 0;
+        for def in &world.parts {
+            let size = def.polygon.radius_about_centroid();
+            for _ in 0..3 {
+                let theta = rng.random_range(0.0..std::f64::consts::TAU);
+                let c = Pose::new(0.0, 0.0, theta).apply(&def.polygon.centroid());
+                let at = 3.0 * size;
+                let pose = Pose::new(at - c.x, at - c.y, theta);
+                let a = pushed(&world, def, pose, 720, true);
+                let b = pushed(&world, def, pose, 720, false);
+                assert!(!b.at_rest(), "rest detection off never rests");
+                rested += usize::from(a.at_rest());
+                let (pa, pb) = (a.part_pose(0), b.part_pose(0));
+                assert!(
+                    (pa.x - pb.x).hypot(pa.y - pb.y) <= 1e-3 * size
+                        && (pa.theta - pb.theta).abs() <= 1e-3,
+                    "{}: rested at {pa}, every step gives {pb}",
+                    def.name
+                );
+                assert_eq!(a.steps(), b.steps());
+            }
+        }
+        // A part that rocks on into a later pose would not rest in 3 s; most do.
+        assert!(rested >= 2 * 3 * world.parts.len() / 3, "{rested} rested");
+    }
+
+    fn l_bracket_at_rest() -> (World, SimWorld) {
+        let world = corner();
+        let def = world.part("l_bracket").unwrap().clone();
+        let sim = pushed(&world, &def, Pose::new(100.0, 80.0, 0.3), 480, true);
+        assert!(
+            sim.at_rest(),
+            "the L bracket rests in the corner within 2 s"
+        );
+        (world, sim)
+    }
+
+    #[test]
+    fn a_new_push_ends_the_rest() {
+        let (_, mut sim) = l_bracket_at_rest();
+        let before = sim.part_com(0);
+        sim.set_push(0, Some(Vector::new(4000.0, 1000.0)));
+        sim.step().unwrap();
+        assert!(!sim.at_rest());
+        for _ in 0..120 {
+            sim.step().unwrap();
+        }
+        let moved = sim.part_com(0) - before;
+        assert!(moved.x > 10.0, "moved by {moved:?}");
+    }
+
+    #[test]
+    fn a_disturbance_ends_the_rest() {
+        let (_, mut sim) = l_bracket_at_rest();
+        let before = sim.part_pose(0);
+        let m = sim.parts[0].mass;
+        // A kick away from both fences, far beyond what table friction stops in one step.
+        sim.disturb(0, Vector::new(1.0, 1.0) * (m * 2e5), 0.0);
+        sim.step().unwrap();
+        assert!(!sim.at_rest());
+        let after = sim.part_pose(0);
+        assert!(
+            after.x - before.x > 1e-3 && after.y - before.y > 1e-3,
+            "{before} → {after}"
+        );
+    }
+
+    /// A robot driven into a resting part moves it: the world does not rest while a kinematic
+    /// body moves, even one that starts out of reach.
+    #[test]
+    fn a_moving_robot_ends_the_rest_and_pushes_the_part() {
+        let world = corner();
+        let def = world.part("rectangle").unwrap().clone();
+        let mut sim = SimWorld::new(&world, DT).unwrap();
+        sim.add_part("p", &def, Pose::new(200.0, 200.0, 0.0))
+            .unwrap();
+        for _ in 0..60 {
+            sim.step().unwrap();
+        }
+        assert!(sim.at_rest(), "a part left alone on the table rests");
+        let before = sim.part_com(0);
+        let size = def.polygon.radius_about_centroid();
+        let r = sim.add_robot(Point::new(before.x + size + 60.0, before.y), 5.0, 0.0);
+        assert!(!sim.at_rest(), "a new robot ends the rest");
+        sim.set_robot_velocity(r, Vector::new(-100.0, 0.0));
+        for _ in 0..480 {
+            sim.step().unwrap();
+            assert!(!sim.at_rest(), "rested at t = {}", sim.time());
+        }
+        let moved = before.x - sim.part_com(0).x;
+        assert!(moved > 50.0, "moved {moved}");
+    }
+
+    /// A part carried by a belt at 2e-4 of its size per second moves about 2e-5 of its size in
+    /// a rest window, twice what passes for standing still: it is never put to rest, and
+    /// it travels as far as the belt takes it.
+    #[test]
+    fn a_slow_steady_drift_is_not_rest() {
+        let mut world = corner();
+        let def = world.part("rectangle").unwrap().clone();
+        let size = def.polygon.radius_about_centroid();
+        let speed = 2.0 * REST_DISPLACEMENT / REST_TIME * size;
+        world.conveyors.push(ConveyorDef {
+            name: "slow".into(),
+            min: Point::new(-20.0, -20.0),
+            max: Point::new(400.0, 400.0),
+            velocity: Vector::new(speed, 0.0),
+        });
+        let mut sim = SimWorld::new(&world, DT).unwrap();
+        sim.add_part("p", &def, Pose::new(150.0, 150.0, 0.0))
+            .unwrap();
+        let before = sim.part_com(0);
+        for _ in 0..2400 {
+            sim.step().unwrap();
+            assert!(!sim.at_rest(), "rested at t = {}", sim.time());
+        }
+        let moved = sim.part_com(0).x - before.x;
+        assert!(
+            (moved - 10.0 * speed).abs() < 0.1 * 10.0 * speed,
+            "moved {moved}"
+        );
+    }
 }

@@ -20,13 +20,13 @@ use tabletop::scenario::{load_scenario, run_scenario, RunOptions};
 const GOLDEN: &[(&str, u64)] = &[
     ("cage_s_convex", 0xa973_7d51_3a90_899c),
     ("cage_s_nonconvex", 0x7901_63b8_937d_8b65),
-    ("corner_cones", 0x2264_8733_21bc_eae9),
-    ("corner_detectors", 0x7477_e6b7_40e0_b31a),
-    ("corner_drop", 0x3a31_0362_8cf4_7aa4),
-    ("corner_nonconvex", 0x2767_748d_bdc3_7649),
+    ("corner_cones", 0xca4f_7474_2564_f20b),
+    ("corner_detectors", 0xca22_2192_2263_525e),
+    ("corner_drop", 0x38e0_6ec0_a66e_0d74),
+    ("corner_nonconvex", 0xcfe1_a478_5e72_b87c),
     ("feeder_rectangle", 0x1cab_b005_b207_b21e),
-    ("flagship", 0x1c52_3802_1e25_2690),
-    ("probe_corner", 0xa383_baef_4985_fb70),
+    ("flagship", 0xf217_5589_af14_171d),
+    ("probe_corner", 0x95b9_a81e_bbd8_ac3c),
     ("pusher_square", 0x971f_4035_120b_85c3),
 ];
 
