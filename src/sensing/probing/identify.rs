@@ -162,34 +162,81 @@ pub fn identify(
     // walk: a vertex off by e tilts the next edge by e/δ). Where Lemma V.3 leaves two tangents,
     // both are placed and the readings decide.
     let mut placed: Vec<Placed> = Vec::new();
+    let mut shared: Option<FirstVertexProbe> = None;
     for start in &starts {
         // Orient: walking clockwise, P is on the right of d and the outward normal on the left.
         let d = rot_cw(start.normal);
         // v_1: known already (the vertex found is the clockwise end), else one probe (Lemma
         // V.4; candidates v_1 = base + s·d, s ∈ [0, e_max]).
-        let v1 = match start.vertex {
-            Some(v) if (start.point - v).dot(&d) <= 0.0 => v,
+        match start.vertex {
+            Some(v) if (start.point - v).dot(&d) <= 0.0 => {
+                for (mi, mm) in members.iter().enumerate() {
+                    for j in 0..mm.w.len() {
+                        placed.extend(Placed::new(mm, mi, j, v, d));
+                    }
+                }
+            }
             found => {
                 let base = found.unwrap_or(start.point);
                 let phis: Vec<f64> = members.iter().flat_map(|m| m.ext.iter().copied()).collect();
-                vertex_probe(&mut w, base, d, 0.0, e_max, &phis, e_min)?.0
-            }
-        };
-        for (mi, mm) in members.iter().enumerate() {
-            for j in 0..mm.w.len() {
-                placed.extend(Placed::new(mm, mi, j, v1, d));
+                // With v_n known each member's v_1 is v_n + its edge's length along d: the probe
+                // only tells members apart, and is taken once for all starts.
+                let probe = match (found, &shared) {
+                    (Some(_), Some(p)) => FirstVertexProbe {
+                        s_vertex: 0.0,
+                        ..*p
+                    },
+                    _ => vertex_probe(&mut w, base, d, e_max, &phis, e_min)?,
+                };
+                if found.is_some() {
+                    shared = Some(FirstVertexProbe { ..probe });
+                }
+                let mut here = Vec::new();
+                for (mi, mm) in members.iter().enumerate() {
+                    let n = mm.w.len();
+                    for j in 0..n {
+                        // The edge into w_j is the first edge: v_1 lies `len` beyond the
+                        // vertex found behind, or within `len` of the point found on it.
+                        let len = mm.len[(j + n - 1) % n];
+                        let ss = if found.is_some() {
+                            vec![len]
+                        } else {
+                            probe.positions(len, |s| Placed::new(mm, mi, j, base + s * d, d))
+                        };
+                        for s in ss {
+                            if let Some(p) = Placed::new(mm, mi, j, base + s * d, d) {
+                                here.push(((s - probe.s_vertex).abs(), p));
+                            }
+                        }
+                    }
+                }
+                // Hypotheses that see v_1 itself from the probe (the paper's case, and most of
+                // them) first: the walk's probes are aimed at the first hypothesis.
+                here.sort_by(|a, b| a.0.total_cmp(&b.0));
+                placed.extend(here.into_iter().map(|(_, p)| p));
             }
         }
     }
     let fit_tol = w.tol_match;
-    let filter = |placed: &mut Vec<Placed>, probes: &[ProbeRecord]| {
-        placed.retain(|p| {
-            probes
-                .iter()
-                .all(|pr| (p.reading(pr.point) - pr.reading).abs() <= fit_tol)
-        });
+    // Hypotheses are checked against the readings since `from`; one that misses them by less
+    // than REFIT_MISS is re-posed to fit every reading so far before it is given up.
+    let filter = |placed: &mut Vec<Placed>, probes: &[ProbeRecord], from: usize| {
+        let kept: Vec<Placed> = std::mem::take(placed)
+            .into_iter()
+            .filter_map(|p| {
+                let miss = p.misfit(&probes[from..]);
+                if miss <= fit_tol {
+                    Some(p)
+                } else if miss <= REFIT_MISS * disk.radius {
+                    p.refit(&members[p.m], probes, disk.radius, REFIT_FIT * disk.radius)
+                } else {
+                    None
+                }
+            })
+            .collect();
+        *placed = kept;
     };
-    filter(&mut placed, &w.probes);
+    filter(&mut placed, &w.probes, 0);
     let mut k = 0usize;
     loop {
         if placed.is_empty() {
@@ -227,24 +274,56 @@ pub fn identify(
                 what: "the walk went round without telling the consistent members apart".into(),
             });
         }
-        // Next edge at the current vertex (Theorem V.5), then its far vertex (Lemma V.4), at the
-        // places the surviving hypotheses agree on.
-        let v = p0.vertex(k);
-        let cur_d = (v - p0.vertex(k + p0.world.len() - 1)).normalize();
+        // Next edge at the current vertex (Theorem V.5), then its far vertex (Lemma V.4), aimed
+        // at the first hypothesis for which the probe lies outside every surviving one: where
+        // the survivors do not agree on the vertex (placed from Lemma V.4's reading on their
+        // own), a probe aimed at one of them can lie inside another, which may be P.
         let phis: Vec<f64> = placed.iter().map(|p| p.ext(&members, k)).collect();
         let seen = w.probes.len();
-        next_edge_probe(&mut w, v, cur_d, &phis, e_min)?;
-        filter(&mut placed, &w.probes[seen..]);
+        let known = |x: Point| agreed_reading(&placed, x, fit_tol);
+        let mut aimed = false;
+        for pp in &placed {
+            let v = pp.vertex(k);
+            let cur_d = (v - pp.vertex(k + pp.world.len() - 1)).normalize();
+            let safe = |x: Point| outside_all(&placed, x);
+            if next_edge_probe(&mut w, v, cur_d, &phis, e_min, &safe, &known)? {
+                aimed = true;
+                break;
+            }
+        }
+        if !aimed {
+            // No such hypothesis: a probe outside all of them that tells them apart, if there
+            // is one, and the walk resumes at the same vertex; else the first is aimed at.
+            if let Some(x) = separating_probe(&placed, k, 0.25 * e_min, fit_tol) {
+                w.read(x)?;
+                filter(&mut placed, &w.probes, seen);
+                continue;
+            }
+            let pp = &placed[0];
+            let v = pp.vertex(k);
+            let cur_d = (v - pp.vertex(k + pp.world.len() - 1)).normalize();
+            next_edge_probe(&mut w, v, cur_d, &phis, e_min, &|_| true, &known)?;
+        }
+        filter(&mut placed, &w.probes, seen);
         if placed.is_empty() {
             continue;
         }
-        let p0 = &placed[0];
-        let d2 = (p0.vertex(k + 1) - v).normalize();
         let lens: Vec<f64> = placed.iter().map(|p| p.len(&members, k)).collect();
         let nexts: Vec<f64> = placed.iter().map(|p| p.ext(&members, k + 1)).collect();
         let seen = w.probes.len();
-        vertex_probe_multi(&mut w, v, d2, &lens, &nexts, e_min)?;
-        filter(&mut placed, &w.probes[seen..]);
+        let aim = |pp: &Placed| {
+            let v = pp.vertex(k);
+            vertex_probe_point(v, (pp.vertex(k + 1) - v).normalize(), &lens, &nexts, e_min)
+        };
+        let x = placed
+            .iter()
+            .map(aim)
+            .find(|&x| outside_all(&placed, x))
+            .unwrap_or_else(|| aim(&placed[0]));
+        if agreed_reading(&placed, x, fit_tol).is_none() {
+            w.read(x)?;
+        }
+        filter(&mut placed, &w.probes, seen);
         k += 1;
     }
 }
@@ -269,7 +348,12 @@ impl Placed {
         let theta = d.y.atan2(d.x) - a.y.atan2(a.x);
         let rot = Pose::new(0.0, 0.0, theta);
         let t = v1 - rot.apply(&mm.w[j0]);
-        let pose = Pose::new(t.x, t.y, theta);
+        Placed::at(mm, m, j0, Pose::new(t.x, t.y, theta))
+    }
+
+    /// Member `m` at `pose`, walked from its vertex `j0`.
+    fn at(mm: &Member, m: usize, j0: usize, pose: Pose) -> Option<Placed> {
+        let n = mm.w.len();
         let world: Vec<Point> = (0..n).map(|i| pose.apply(&mm.w[(j0 + i) % n])).collect();
         let shape = Polygon::new(world.clone()).ok()?;
         Some(Placed {
@@ -279,6 +363,60 @@ impl Placed {
             world,
             shape,
         })
+    }
+
+    /// The largest difference between a reading and this hypothesis's prediction.
+    fn misfit(&self, probes: &[ProbeRecord]) -> f64 {
+        probes
+            .iter()
+            .map(|pr| (self.reading(pr.point) - pr.reading).abs())
+            .fold(0.0, f64::max)
+    }
+
+    /// The same member re-posed to fit every reading (Gauss-Newton on the pose, numerical
+    /// derivatives), if it then fits all to `tol`. See [`REFIT_MISS`].
+    fn refit(&self, mm: &Member, probes: &[ProbeRecord], scale: f64, tol: f64) -> Option<Placed> {
+        let mut cur = self.clone();
+        for _ in 0..12 {
+            if cur.misfit(probes) <= tol {
+                return Some(cur);
+            }
+            // Signed distances: a reading near zero sits on the kink of the unsigned one.
+            let res: Vec<f64> = probes
+                .iter()
+                .map(|pr| cur.signed(pr.point) - pr.reading)
+                .collect();
+            let (h_t, h_a) = (1e-7 * scale, 1e-7);
+            let p0 = cur.pose;
+            let mut jac = vec![[0.0; 3]; probes.len()];
+            for (c, h) in [h_t, h_t, h_a].into_iter().enumerate() {
+                let shift = |sgn: f64| {
+                    let mut q = [p0.x, p0.y, p0.theta];
+                    q[c] += sgn * h;
+                    Placed::at(mm, cur.m, cur.j0, Pose::new(q[0], q[1], q[2]))
+                };
+                let (plus, minus) = (shift(1.0)?, shift(-1.0)?);
+                for (i, pr) in probes.iter().enumerate() {
+                    jac[i][c] = (plus.signed(pr.point) - minus.signed(pr.point)) / (2.0 * h);
+                }
+            }
+            let mut jtj = nalgebra::Matrix3::<f64>::zeros();
+            let mut jtr = nalgebra::Vector3::<f64>::zeros();
+            for (row, r) in jac.iter().zip(&res) {
+                let g = nalgebra::Vector3::new(row[0], row[1], row[2]);
+                jtj += g * g.transpose();
+                jtr += g * *r;
+            }
+            let damp = 1e-12 * jtj.trace().max(1e-300);
+            let step = (jtj + nalgebra::Matrix3::identity() * damp).try_inverse()? * jtr;
+            cur = Placed::at(
+                mm,
+                cur.m,
+                cur.j0,
+                Pose::new(p0.x - step[0], p0.y - step[1], p0.theta - step[2]),
+            )?;
+        }
+        (cur.misfit(probes) <= tol).then_some(cur)
     }
 
     fn vertex(&self, k: usize) -> Point {
@@ -304,6 +442,16 @@ impl Placed {
             -1.0
         } else {
             self.shape.boundary_distance(&x)
+        }
+    }
+
+    /// The distance from `x` to the boundary, negative inside.
+    fn signed(&self, x: Point) -> f64 {
+        let d = self.shape.boundary_distance(&x);
+        if self.shape.containment(&x) == Containment::Inside {
+            -d
+        } else {
+            d
         }
     }
 
@@ -426,7 +574,7 @@ fn first_edge(
     let nudge = 1e-11 * rd;
     let x2 = tb;
     let r2 = w.read(x2 + nudge * (xb - tb).normalize())?;
-    let zero = 1e-9 * rd;
+    let zero = 3e-11 * rd;
     let out = |q: Point, from: Point| (from - q).normalize();
     if r2 <= zero {
         // (a): L_{0,1} is the first edge.
@@ -462,7 +610,20 @@ fn first_edge(
             })
             .collect());
     }
-    // C_3 is tangent to L_{1,2}: the common tangent of the larger disk and C_2 on P's side.
+    // C_3 is tangent to L_{1,2}, the paper says, which is then the first edge, and its
+    // intersection with C_0 its endpoint. Decision: that does not always hold. With C_0 and C_1
+    // touching a vertex v and an edge e at v (Lemma V.1), C_2 touches the other edge at v and
+    // C_3 touches e, so the edge is the tangent of C_3 and whichever of C_0, C_1 touches e; the
+    // tangent of the larger disk and C_2 passes near v but along neither edge (9 of the 35 runs
+    // through this case in the 1000-set test named no member). Every line tangent to two of
+    // the four disks, with an endpoint on a third, is kept if the edge it implies (from the
+    // endpoint through both points of tangency) enters none of the disks; the readings that
+    // follow decide between those kept.
+    let disks = [(x0, r0), (x1, r1), (x2, r2), (x3, r3)];
+    let starts = edges_from_disks(&disks, 1e-9 * rd);
+    if !starts.is_empty() {
+        return Ok(starts);
+    }
     let l12 = [true, false]
         .iter()
         .filter_map(|&l| outer_tangent(xb, rb, x2, r2, l))
@@ -481,6 +642,71 @@ fn first_edge(
         normal: out(l12.t2, x2),
         vertex: None,
     }])
+}
+
+/// Candidate first edges from probe disks (centre, radius): for every pair of disks, each
+/// common outer tangent line, with each point where it crosses the circle of a third disk as
+/// the edge's endpoint v. Kept when both points of tangency lie on the same side of v and the
+/// segment from v to the farther one (which would be part of ∂P) enters no disk by more than
+/// `tol`.
+fn edges_from_disks(disks: &[(Point, f64)], tol: f64) -> Vec<Start> {
+    let mut out: Vec<Start> = Vec::new();
+    for i in 0..disks.len() {
+        for j in i + 1..disks.len() {
+            let ((ca, ra), (cb, rb)) = (disks[i], disks[j]);
+            for left in [true, false] {
+                let Some(t) = outer_tangent(ca, ra, cb, rb, left) else {
+                    continue;
+                };
+                let along = t.t2 - t.t1;
+                if along.norm() <= tol {
+                    continue;
+                }
+                let u = along.normalize();
+                let normal = if ra > 0.0 {
+                    (ca - t.t1).normalize()
+                } else {
+                    (cb - t.t2).normalize()
+                };
+                for (k, &(ce, re)) in disks.iter().enumerate() {
+                    if k == i || k == j {
+                        continue;
+                    }
+                    // |t1 + s·u − ce| = re.
+                    let f = t.t1 - ce;
+                    let bq = f.dot(&u);
+                    let disc = bq * bq - (f.norm_squared() - re * re);
+                    if disc < 0.0 {
+                        continue;
+                    }
+                    for sgn in [1.0, -1.0] {
+                        let v = t.t1 + (-bq + sgn * disc.sqrt()) * u;
+                        let (sa, sb) = ((t.t1 - v).dot(&u), (t.t2 - v).dot(&u));
+                        if sa * sb <= 0.0 {
+                            continue;
+                        }
+                        let far = if sa.abs() > sb.abs() { t.t1 } else { t.t2 };
+                        let clear = disks.iter().all(|&(c, r)| {
+                            crate::geometry::point_segment_distance(&c, &v, &far) >= r - tol
+                        });
+                        let near = if sa.abs() > sb.abs() { t.t2 } else { t.t1 };
+                        let dup = out.iter().any(|s| {
+                            s.vertex.is_some_and(|w| (w - v).norm() <= 1e3 * tol)
+                                && s.normal.dot(&normal) >= 1.0 - 1e-12
+                        });
+                        if clear && !dup {
+                            out.push(Start {
+                                point: near,
+                                normal,
+                                vertex: Some(v),
+                            });
+                        }
+                    }
+                }
+            }
+        }
+    }
+    out
 }
 
 /// The edges through a confirmed vertex `v` tangent to the probe disk (c, r): both tangents
@@ -577,47 +803,184 @@ fn edge_at_vertex(
     })
 }
 
-/// Lemma V.4 with a continuous range: v = base + s·d for an unknown s ∈ [s_lo, s_hi]; `phis`
-/// are the candidate exterior angles at v. Returns v and s.
+/// A hypothesis that misses the readings by less than this (× the disk's radius) is re-posed
+/// to fit all of them before it is dropped.
+///
+/// Decision: every hypothesis is placed from the first edge's line, and Lemma V.1's step d
+/// shrinks with the flattest vertex of Γ (r₀·sin((π − ψ_max)/2)): with a vertex turning by
+/// 3e-4 rad anywhere in Γ the first two probes are 7e-5 apart, their common tangent is known
+/// only to about 1e-5 rad, and a reading 10 away misses the true member by 1e-4. Re-posing
+/// it to all readings (Gauss-Newton on its pose) recovers it; a member that is not P does
+/// not fit them all however it is posed.
+const REFIT_MISS: f64 = 1e-3;
+
+/// How closely (× the disk's radius) a re-posed hypothesis must fit every reading: far tighter
+/// than an unmoved one must, since a wrong member posed freely can fit a few readings to 1e-7
+/// (seen with five), while P's readings are exact and P re-posed fits them to rounding.
+const REFIT_FIT: f64 = 1e-10;
+
+/// Exterior angles below this are treated as this one when Lemma V.4's probe for v_1 is placed.
+///
+/// Decision: the lemma puts the probe λ = e_max·cot(φ_min) out from the first edge's line, so
+/// that every candidate v_1 is the nearest point of P for every candidate exterior angle φ.
+/// With a vertex turning by 3e-4 rad anywhere in Γ, λ is about 3000·e_max, and the line's
+/// rounding (about 1e-8 rad) moves v_1 by 1e-5 to 1e-3 along the edge. With φ clipped at 0.2 rad
+/// (λ ≤ 5·e_max + e_min/4) the members whose v_1 would see the probe past its cone, nearer
+/// their next edge or beyond, are placed from the reading on their own (see
+/// [`FirstVertexProbe::positions`]), and the readings after it decide between them.
+const V1_PHI_CLIP: f64 = 0.2;
+
+/// Lemma V.4's probe for v_1 = base + s·d, s ∈ [0, s_hi], with its reading.
+#[derive(Clone, Copy)]
+struct FirstVertexProbe {
+    x: Point,
+    reading: f64,
+    /// Where v_1 is for every member that sees it from `x` (the paper's case).
+    s_vertex: f64,
+}
+
+impl FirstVertexProbe {
+    /// Every s in [0, len] at which `place(s)` (a member with v_1 = base + s·d) reads what
+    /// the probe read. The distance from a fixed point to a convex polygon translated by s·d is
+    /// convex in s, so there are at most two: the minimum is bracketed by a golden-section
+    /// search, and each side is bisected.
+    fn positions(&self, len: f64, place: impl Fn(f64) -> Option<Placed>) -> Vec<f64> {
+        let g = |s: f64| place(s).map_or(f64::NAN, |p| p.reading(self.x) - self.reading);
+        let (mut a, mut b) = (0.0, len);
+        let phi = 0.5 * (5f64.sqrt() - 1.0);
+        let (mut c, mut e) = (b - phi * (b - a), a + phi * (b - a));
+        let (mut gc, mut ge) = (g(c), g(e));
+        for _ in 0..80 {
+            if !(gc.is_finite() && ge.is_finite()) {
+                return Vec::new();
+            }
+            if gc < ge {
+                b = e;
+                e = c;
+                ge = gc;
+                c = b - phi * (b - a);
+                gc = g(c);
+            } else {
+                a = c;
+                c = e;
+                gc = ge;
+                e = a + phi * (b - a);
+                ge = g(e);
+            }
+        }
+        let s_min = 0.5 * (a + b);
+        let g_min = g(s_min);
+        let mut out = Vec::new();
+        if !g_min.is_finite() {
+            return out;
+        }
+        if g_min >= 0.0 {
+            // Touches the reading only at its minimum (or not at all; the filter decides).
+            out.push(s_min);
+            return out;
+        }
+        for (lo, hi) in [(0.0, s_min), (s_min, len)] {
+            let (glo, ghi) = (g(lo), g(hi));
+            if !(glo.is_finite() && ghi.is_finite()) || (glo > 0.0) == (ghi > 0.0) {
+                continue;
+            }
+            let (mut l, mut h) = (lo, hi);
+            for _ in 0..200 {
+                let mid = 0.5 * (l + h);
+                if mid <= l || mid >= h {
+                    break;
+                }
+                if (g(mid) > 0.0) == (glo > 0.0) {
+                    l = mid;
+                } else {
+                    h = mid;
+                }
+            }
+            out.push(0.5 * (l + h));
+        }
+        out
+    }
+}
+
+/// Lemma V.4 with a continuous range: v_1 = base + s·d for an unknown s ∈ [0, s_hi]; `phis`
+/// are the candidate exterior angles at v_1 (clipped at [`V1_PHI_CLIP`]).
 fn vertex_probe(
     w: &mut Walker,
     base: Point,
     d: Vector,
-    s_lo: f64,
     s_hi: f64,
     phis: &[f64],
     e_min: f64,
-) -> Result<(Point, f64), ProbingError> {
+) -> Result<FirstVertexProbe, ProbingError> {
     let cot = phis
         .iter()
-        .map(|&p| if p < FRAC_PI_2 { 1.0 / p.tan() } else { 0.0 })
+        .map(|&p| {
+            if p < FRAC_PI_2 {
+                1.0 / p.max(V1_PHI_CLIP).tan()
+            } else {
+                0.0
+            }
+        })
         .fold(0.0, f64::max);
-    let lam = (s_hi - s_lo) * cot + 0.25 * e_min;
+    let lam = s_hi * cot + 0.25 * e_min;
     let m = rot90(d);
     let x = base + s_hi * d + lam * m;
     let r = w.read(x)?;
     let q = (r * r - lam * lam).max(0.0).sqrt();
-    let s = s_hi - q;
-    if s < s_lo - w.tol_match {
-        return Err(ProbingError::NotIdentified {
-            probes: w.probes.len(),
-            what: format!("the vertex probe read {r}, shorter than any candidate edge allows"),
-        });
-    }
-    Ok((base + s * d, s))
+    Ok(FirstVertexProbe {
+        x,
+        reading: r,
+        s_vertex: s_hi - q,
+    })
 }
 
-/// Lemma V.4 with finitely many candidates (lengths `lens`, next exterior angles `nexts`): one
-/// probe from where every candidate next vertex is the nearest point of P. The reading is
+/// The reading every hypothesis predicts at `x`, if they agree to `tol`. Such a probe is not
+/// taken: whichever of them is P, its reading is already known and tells none apart.
+fn agreed_reading(placed: &[Placed], x: Point, tol: f64) -> Option<f64> {
+    let r0 = placed.first()?.reading(x);
+    placed[1..]
+        .iter()
+        .all(|p| (p.reading(x) - r0).abs() <= tol)
+        .then_some(r0)
+}
+
+/// A point outside every hypothesis whose predicted readings differ the most between them
+/// (by more than `tol`), among points `h` out from each hypothesis's walk vertex k along the
+/// normals of its two edges there and their bisector.
+fn separating_probe(placed: &[Placed], k: usize, h: f64, tol: f64) -> Option<Point> {
+    let mut best: Option<(f64, Point)> = None;
+    for p in placed {
+        let n = p.world.len();
+        let (a, v, b) = (p.vertex(k + n - 1), p.vertex(k), p.vertex(k + 1));
+        // Outward normals of the edges into and out of v (the walk is clockwise).
+        let n1 = rot90((v - a).normalize());
+        let n2 = rot90((b - v).normalize());
+        for u in [n1, n2, (n1 + n2).normalize()] {
+            let x = v + h * u;
+            if !outside_all(placed, x) {
+                continue;
+            }
+            let rs = placed.iter().map(|q| q.reading(x));
+            let (lo, hi) = rs.fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), r| {
+                (l.min(r), h.max(r))
+            });
+            if hi - lo > tol && best.is_none_or(|(s, _)| hi - lo > s) {
+                best = Some((hi - lo, x));
+            }
+        }
+    }
+    best.map(|(_, x)| x)
+}
+
+/// Whether `x` lies outside (or on the boundary of) every hypothesis.
+fn outside_all(placed: &[Placed], x: Point) -> bool {
+    placed.iter().all(|p| p.reading(x) >= 0.0)
+}
+
+/// Lemma V.4 with finitely many candidates (lengths `lens`, next exterior angles `nexts`): the
+/// point from which every candidate next vertex is the nearest point of P. Its reading is
 /// judged by the caller, against each hypothesis.
-fn vertex_probe_multi(
-    w: &mut Walker,
-    base: Point,
-    d: Vector,
-    lens: &[f64],
-    nexts: &[f64],
-    e_min: f64,
-) -> Result<(), ProbingError> {
+fn vertex_probe_point(base: Point, d: Vector, lens: &[f64], nexts: &[f64], e_min: f64) -> Point {
     let s_hi = lens.iter().copied().fold(0.0, f64::max);
     let mut lam: f64 = 0.0;
     for (&s, &p) in lens.iter().zip(nexts) {
@@ -626,21 +989,23 @@ fn vertex_probe_multi(
         }
     }
     let lam = lam + 0.25 * e_min;
-    w.read(base + s_hi * d + lam * rot90(d))?;
-    Ok(())
+    base + s_hi * d + lam * rot90(d)
 }
 
 /// Theorem V.5: one probe at distance e_min/2 from vertex `v`, turned clockwise from the
 /// extension of the current edge `d` by ψ (see [`identify`]'s decision), touches the next edge
 /// (a second one if the first reads the vertex itself). The readings are judged by the caller,
-/// against each hypothesis.
+/// against each hypothesis. Returns `false`, without probing, when its first probe would not be
+/// `safe`; a probe whose reading is `known` is not taken.
 fn next_edge_probe(
     w: &mut Walker,
     v: Point,
     d: Vector,
     phis: &[f64],
     e_min: f64,
-) -> Result<(), ProbingError> {
+    safe: &dyn Fn(Point) -> bool,
+    known: &dyn Fn(Point) -> Option<f64>,
+) -> Result<bool, ProbingError> {
     // φ, the next edge's exterior angle, is one of the candidates in [lo_phi, ∞). A probe at
     // v + δ·u, u turned clockwise by ψ from d, lies outside P for ψ < φ, reads the distance to
     // the next edge's line for φ − π/2 < ψ < φ, and reads δ (v itself) for ψ ≤ φ − π/2.
@@ -665,14 +1030,21 @@ fn next_edge_probe(
         }
         let u = rotate(d, -psi);
         let x = v + delta * u;
-        let r = w.read(x)?;
+        // Only the first probe is checked: once one is taken, the walk goes on from it.
+        if lo_phi == f64::NEG_INFINITY && !safe(x) {
+            return Ok(false);
+        }
+        let r = match known(x) {
+            Some(r) => r,
+            None => w.read(x)?,
+        };
         if (r - delta).abs() <= 1e-9 * delta {
             // Nearest to the vertex: the next edge turns by at least ψ + π/2.
             lo_phi = psi + FRAC_PI_2;
             continue;
         }
         // On the next edge's line (a zero reading) or nearest to a point of the next edge.
-        return Ok(());
+        return Ok(true);
     }
     Err(ProbingError::NotIdentified {
         probes: w.probes.len(),

@@ -272,7 +272,11 @@ fn identify_sets(trials: usize, seed: u64) -> (usize, usize, Vec<String>, Vec<St
         ) {
             Ok(id) => {
                 let n = set[pick].len();
-                let same_shape = id.index == pick || id.consistent.iter().any(|(i, _)| *i == pick);
+                // Members of Γ can be congruent (a 3-point acute-1 sector is always the same
+                // triangle); naming any member congruent to the probed one is right.
+                let same_shape = id.index == pick
+                    || id.consistent.iter().any(|(i, _)| *i == pick)
+                    || congruent(&set[id.index], &set[pick], 1e-9 * size(&placed));
                 let err = vertex_match(&placed, &id.vertices);
                 if !same_shape || err > 1e-5 * size(&placed) {
                     bad.push(format!(
@@ -300,27 +304,54 @@ fn identify_sets(trials: usize, seed: u64) -> (usize, usize, Vec<String>, Vec<St
     (right, errors, bad, over)
 }
 
-/// Algorithm 2 never answers wrongly: over 300 random sets (|Γ| from 2 to 50, members from six
-/// families), every answer names the probed member at its true place (to 1e-5 of its size);
-/// the runs that cannot tell stop with a typed error, and answers over 2n + 2 probes are
-/// counted (both printed; the bound itself is asserted by the 1000-set test).
+/// Whether `a` and `b` are the same polygon up to rotation and translation: their edge lengths
+/// and turning angles agree, to `tol` (angles to `tol` over the longest edge), from some pair of
+/// starting vertices.
+fn congruent(
+    a: &crate::geometry::ConvexPolygon,
+    b: &crate::geometry::ConvexPolygon,
+    tol: f64,
+) -> bool {
+    let profile = |p: &crate::geometry::ConvexPolygon| -> Vec<(f64, f64)> {
+        let v = p.vertices();
+        let n = v.len();
+        (0..n)
+            .map(|i| {
+                let (e, f) = (v[(i + 1) % n] - v[i], v[(i + 2) % n] - v[(i + 1) % n]);
+                (e.norm(), crate::geometry::cross(&e, &f).atan2(e.dot(&f)))
+            })
+            .collect()
+    };
+    let (pa, pb) = (profile(a), profile(b));
+    let n = pa.len();
+    let scale = pa.iter().map(|x| x.0).fold(0.0, f64::max).max(1e-300);
+    n == pb.len()
+        && (0..n).any(|k| {
+            (0..n).all(|i| {
+                let (x, y) = (pa[i], pb[(i + k) % n]);
+                (x.0 - y.0).abs() <= tol && (x.1 - y.1).abs() * scale <= tol
+            })
+        })
+}
+
+/// Algorithm 2 never answers wrongly and never goes over its bound: over 300 random sets (|Γ|
+/// from 2 to 50, members from six families), every answer names the probed member (or one
+/// congruent to it) at its true place (to 1e-5 of its size) with at most 2n + 2 probes; the
+/// runs that cannot tell stop with a typed error (printed with the count).
 #[test]
 fn identify_never_names_a_wrong_member() {
     let (right, errors, bad, over) = identify_sets(300, 11);
-    eprintln!(
-        "Algorithm 2: {right} of 300 sets identified within 2n + 2, {} over it, {errors} typed errors",
-        over.len()
-    );
-    assert!(bad.is_empty(), "{bad:#?}");
+    eprintln!("Algorithm 2: {right} of 300 sets identified within 2n + 2, {errors} typed errors");
+    assert!(bad.is_empty() && over.is_empty(), "{bad:#?} {over:#?}");
 }
 
-/// Algorithm 2 over 1000 random sets: every one identified within 2n + 2 probes.
+/// Algorithm 2 over 1000 random sets: every one identified within 2n + 2 probes, and none
+/// named wrongly. (`ID_ERRORS=1` prints each typed error.)
 ///
-/// Known failing (docs/probing.md, "Status"): about one set in fourteen stops with a typed
-/// error or needs one probe more than 2n + 2. Run with `cargo test --release --lib
-/// sensing::probing -- --ignored a_thousand --nocapture` (`ID_ERRORS=1` prints each error).
+/// Known failing (docs/probing.md, "Status"): one set of these 1000 stops with a typed error;
+/// over six seeds, 7 of 6000 do, none is named wrongly and none goes over 2n + 2.
 #[test]
-#[ignore = "Algorithm 2 fails on about 7% of random sets (see docs/probing.md, Status)"]
+#[ignore = "1 of these 1000 sets stops with a typed error (docs/probing.md, Status)"]
 fn a_thousand_random_sets_are_identified() {
     let (right, errors, bad, over) = identify_sets(1000, 12);
     eprintln!(
