@@ -174,6 +174,8 @@ pub fn reconstruct(
         phase1: 0,
         baseline: opts.strategy == Strategy::QueryOnly,
         debug: std::env::var_os("PROBE_DEBUG").is_some(),
+        epoch: 0,
+        chains: std::cell::RefCell::new(Vec::new()),
     };
     let vertices = run.go(opts.start_angle)?;
     if opts.verify {
@@ -284,6 +286,9 @@ struct Chain {
     /// Start and end of the arc.
     a: Point,
     b: Point,
+    /// w(nin) and w(nout): the directions of the arriving and leaving lines.
+    din: Vector,
+    dout: Vector,
     arclen: f64,
     /// A point with one supporting line: S(i) is a half-plane, the whole line is its boundary.
     full: bool,
@@ -292,12 +297,12 @@ struct Chain {
 impl Chain {
     fn at(&self, s: f64) -> (Point, f64) {
         if s <= 0.0 {
-            (self.a + s * w(self.nin), self.nin)
+            (self.a + s * self.din, self.nin)
         } else if s <= self.arclen {
             let phi = self.nin - s / self.r;
             (self.c - self.r * u(phi), phi)
         } else {
-            (self.b + (s - self.arclen) * w(self.nout), self.nout)
+            (self.b + (s - self.arclen) * self.dout, self.nout)
         }
     }
 
@@ -321,12 +326,12 @@ impl Chain {
             let q = o - p0;
             Some((cross(&q, &d) / den, cross(&q, &dir) / den))
         };
-        if let Some((s, t)) = line(self.a, w(self.nin)) {
+        if let Some((s, t)) = line(self.a, self.din) {
             if s <= 0.0 {
                 out.push((s, t));
             }
         }
-        if let Some((s, t)) = line(self.b, w(self.nout)) {
+        if let Some((s, t)) = line(self.b, self.dout) {
             if s >= 0.0 {
                 out.push((self.arclen + s, t));
             }
@@ -363,8 +368,8 @@ impl Chain {
                 }
             }
         };
-        line(self.a, w(self.nin), f64::NEG_INFINITY, 0.0, 0.0);
-        line(self.b, w(self.nout), 0.0, f64::INFINITY, self.arclen);
+        line(self.a, self.din, f64::NEG_INFINITY, 0.0, 0.0);
+        line(self.b, self.dout, 0.0, f64::INFINITY, self.arclen);
         if self.arclen > 0.0 {
             for x in circle_circle(self.c, self.r, o, rho) {
                 if let Some(s) = self.arc_param(x) {
@@ -453,6 +458,11 @@ struct Run<'o> {
     /// [`Strategy::QueryOnly`]: Phase 1's choice until every edge is confirmed.
     baseline: bool,
     debug: bool,
+    /// Bumped by every change to an entry's centre, radius, supporting lines or links, the
+    /// inputs of [`Run::chain`].
+    epoch: u64,
+    /// chain(i) as last computed, with the epoch it was computed in.
+    chains: std::cell::RefCell<Vec<Option<(u64, Chain)>>>,
 }
 
 impl Run<'_> {
@@ -472,6 +482,7 @@ impl Run<'_> {
     }
 
     fn link_after(&mut self, after: usize, mut en: Entry) -> usize {
+        self.epoch += 1;
         let id = self.e.len();
         if after == NIL {
             en.prev = id;
@@ -489,6 +500,7 @@ impl Run<'_> {
     }
 
     fn unlink(&mut self, i: usize) {
+        self.epoch += 1;
         let (p, n) = (self.e[i].prev, self.e[i].next);
         self.e[p].next = n;
         self.e[n].prev = p;
@@ -601,7 +613,23 @@ impl Run<'_> {
         Ok(ang(d) - s.clamp(-1.0, 1.0).acos())
     }
 
+    /// chain(i), from the cache while no entry has changed since it was computed.
     fn chain(&self, i: usize) -> Result<Chain, ProbingError> {
+        if let Some(Some((at, ch))) = self.chains.borrow().get(i) {
+            if *at == self.epoch {
+                return Ok(*ch);
+            }
+        }
+        let ch = self.chain_uncached(i)?;
+        let mut cache = self.chains.borrow_mut();
+        if cache.len() <= i {
+            cache.resize(self.e.len().max(i + 1), None);
+        }
+        cache[i] = Some((self.epoch, ch));
+        Ok(ch)
+    }
+
+    fn chain_uncached(&self, i: usize) -> Result<Chain, ProbingError> {
         let en = &self.e[i];
         if let Some((lo, hi)) = en.lines {
             return Ok(Chain {
@@ -611,6 +639,8 @@ impl Run<'_> {
                 nout: hi,
                 a: en.c,
                 b: en.c,
+                din: w(lo),
+                dout: w(hi),
                 arclen: 0.0,
                 full: turn(lo, hi).abs() <= 1e-12,
             });
@@ -621,13 +651,16 @@ impl Run<'_> {
         if span > TAU - 1e-6 {
             span -= TAU;
         }
+        let (ui, uo) = (u(nin), u(nout));
         Ok(Chain {
             c: en.c,
             r: en.r,
             nin,
             nout,
-            a: en.c - en.r * u(nin),
-            b: en.c - en.r * u(nout),
+            a: en.c - en.r * ui,
+            b: en.c - en.r * uo,
+            din: Vector::new(-ui.y, ui.x),
+            dout: Vector::new(-uo.y, uo.x),
             arclen: en.r * span.max(0.0),
             full: false,
         })
@@ -645,8 +678,7 @@ impl Run<'_> {
         };
         let mut hits = Vec::new();
         // k's arriving line (t ≤ 0) and leaving line (t ≥ 0; the whole line if full).
-        for (o, n, arriving) in [(ck.a, ck.nin, true), (ck.b, ck.nout, false)] {
-            let d = w(n);
+        for (o, d, arriving) in [(ck.a, ck.din, true), (ck.b, ck.dout, false)] {
             hits.clear();
             ch.cross_line(o, d, &mut hits);
             for &(s, t) in &hits {
@@ -768,6 +800,7 @@ impl Run<'_> {
     /// Adds a supporting line (normal ν) at a point: the cone widens to hold it, and two
     /// distinct supporting lines make the point a vertex.
     fn add_normal(&mut self, i: usize, nu: f64) {
+        self.epoch += 1;
         let en = &mut self.e[i];
         let (lo, hi) = match en.lines {
             None => (nu, nu),
@@ -791,6 +824,7 @@ impl Run<'_> {
 
     /// Makes disk i the point of it touching the line of normal ν.
     fn make_tangent_point(&mut self, i: usize, nu: f64) {
+        self.epoch += 1;
         let en = &mut self.e[i];
         if en.r > 0.0 {
             en.c -= en.r * u(nu);
@@ -875,6 +909,7 @@ impl Run<'_> {
                 // C_small ⊂ C_big: both touch P where they touch each other (§II.B).
                 let p = bc + (sc - bc) * (br / l);
                 let nu = ang(bc - p);
+                self.epoch += 1;
                 let en = &mut self.e[small];
                 en.c = p;
                 en.r = 0.0;
@@ -901,10 +936,10 @@ impl Run<'_> {
     /// at least `SPREAD` of the run's length (and `SEPARATE` × R) away, so that a vertex hidden
     /// between members cannot tilt the line by more than the tangency tolerance over SPREAD.
     fn determines_line(&self, run: &std::collections::VecDeque<usize>, nu: f64) -> bool {
-        let d = w(nu);
+        let (d, un) = (w(nu), u(nu));
         let ts: Vec<f64> = run
             .iter()
-            .map(|&m| d.dot(&self.touch(m, nu).coords))
+            .map(|&m| d.dot(&self.touch(m, un).coords))
             .collect();
         let span = ts[ts.len() - 1] - ts[0];
         let sep = SEPARATE * self.tol.tangent;
@@ -932,17 +967,18 @@ impl Run<'_> {
         })
     }
 
-    /// Whether entry i touches the line u(ν)·x = h (a disk tangent to it, a point on it).
-    fn on_line(&self, i: usize, nu: f64, h: f64) -> bool {
+    /// Whether entry i touches the line un·x = h (a disk tangent to it, a point on it), with
+    /// `un` = u(ν) the line's unit normal.
+    fn on_line(&self, i: usize, un: Vector, h: f64) -> bool {
         let en = &self.e[i];
-        let off = u(nu).dot(&en.c.coords) - en.r - h;
+        let off = un.dot(&en.c.coords) - en.r - h;
         off.abs() <= self.tol.tangent
     }
 
-    /// Where entry i touches the line of normal ν.
-    fn touch(&self, i: usize, nu: f64) -> Point {
+    /// Where entry i touches the line of unit normal `un` = u(ν).
+    fn touch(&self, i: usize, un: Vector) -> Point {
         let en = &self.e[i];
-        en.c - en.r * u(nu)
+        en.c - en.r * un
     }
 
     /// Joins k onto the confirmed line through j (u(ν)·x = h): a disk tangent to a confirmed
@@ -990,9 +1026,10 @@ impl Run<'_> {
         let slack = 1e-7 * self.disk.radius;
         let pj = self.prev(j);
         if let Some((nu, h)) = self.e[pj].joined {
+            let (un, wn) = (u(nu), w(nu));
             if pj != k
-                && self.on_line(k, nu, h)
-                && w(nu).dot(&(self.touch(k, nu) - self.e[j].c)) > -slack
+                && self.on_line(k, un, h)
+                && wn.dot(&(self.touch(k, un) - self.e[j].c)) > -slack
             {
                 self.join(j, k, nu, h);
                 return Some(vec![j, k, self.next(k)]);
@@ -1000,9 +1037,10 @@ impl Run<'_> {
         }
         if let Some((nu, h)) = self.e[k].joined {
             let nk = self.next(k);
+            let (un, wn) = (u(nu), w(nu));
             if nk != j
-                && self.on_line(j, nu, h)
-                && w(nu).dot(&(self.e[k].c - self.touch(j, nu))) > -slack
+                && self.on_line(j, un, h)
+                && wn.dot(&(self.e[k].c - self.touch(j, un))) > -slack
             {
                 self.join(j, k, nu, h);
                 return Some(vec![self.prev(j), j, k]);
@@ -1014,23 +1052,27 @@ impl Run<'_> {
     /// A line tangent to three p-disks is an edge (§II.F). Candidates through the pair (j, k):
     /// their common tangent and the known supporting lines of either.
     fn try_confirm(&mut self, j: usize, k: usize) -> Result<Option<Vec<usize>>, ProbingError> {
+        // (ν, h, u(ν)): each normal's sine and cosine are taken once.
         let mut cands = Vec::new();
         if let Ok(nu) = self.tnorm(j, k) {
-            let en = &self.e[j];
-            cands.push((nu, u(nu).dot(&en.c.coords) - en.r));
+            let (en, un) = (&self.e[j], u(nu));
+            cands.push((nu, un.dot(&en.c.coords) - en.r, un));
         }
         if let Some((_, hi)) = self.e[j].lines {
-            cands.push((hi, u(hi).dot(&self.e[j].c.coords)));
+            let un = u(hi);
+            cands.push((hi, un.dot(&self.e[j].c.coords), un));
         }
         if let Some((lo, _)) = self.e[k].lines {
-            cands.push((lo, u(lo).dot(&self.e[k].c.coords)));
+            let un = u(lo);
+            cands.push((lo, un.dot(&self.e[k].c.coords), un));
         }
         let slack = 1e-7 * self.disk.radius;
-        for (nu, h) in cands {
-            if !(self.on_line(j, nu, h) && self.on_line(k, nu, h)) {
+        for (nu, h, un) in cands {
+            let wn = Vector::new(-un.y, un.x);
+            if !(self.on_line(j, un, h) && self.on_line(k, un, h)) {
                 continue;
             }
-            if w(nu).dot(&(self.touch(k, nu) - self.touch(j, nu))) < -slack {
+            if wn.dot(&(self.touch(k, un) - self.touch(j, un))) < -slack {
                 continue;
             }
             // The run of consecutive entries on the line, each ahead of the one before.
@@ -1040,8 +1082,8 @@ impl Run<'_> {
                 let b = self.prev(f);
                 if run.contains(&b)
                     || self.e[b].joined.is_some()
-                    || !self.on_line(b, nu, h)
-                    || w(nu).dot(&(self.touch(f, nu) - self.touch(b, nu))) < -slack
+                    || !self.on_line(b, un, h)
+                    || wn.dot(&(self.touch(f, un) - self.touch(b, un))) < -slack
                 {
                     break;
                 }
@@ -1052,8 +1094,8 @@ impl Run<'_> {
                 let a = self.next(l);
                 if run.contains(&a)
                     || self.e[l].joined.is_some()
-                    || !self.on_line(a, nu, h)
-                    || w(nu).dot(&(self.touch(a, nu) - self.touch(l, nu))) < -slack
+                    || !self.on_line(a, un, h)
+                    || wn.dot(&(self.touch(a, un) - self.touch(l, un))) < -slack
                 {
                     break;
                 }
