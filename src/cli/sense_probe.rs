@@ -82,9 +82,13 @@ pub struct SenseProbeArgs {
     /// `query-only` (a baseline: Phase 1's choice until every edge is confirmed).
     #[arg(long, value_enum, default_value_t = StrategyArg::Paper)]
     strategy: StrategyArg,
-    /// Write a figure like the paper's Fig. 1 (disks, Q, the confirmed polygon) to FILE.
+    /// Write a figure like the paper's Fig. 1 (disks, ∂R, Q, the confirmed polygon) to FILE.
     #[arg(long, value_name = "FILE")]
     svg: Option<std::path::PathBuf>,
+    /// Draw the figure as it stood after N probes (the run still goes to the end). Default: at
+    /// the end, when ∂R is the polygon itself; a third of the way is a good picture of Phase 1.
+    #[arg(long, value_name = "N")]
+    figure_at: Option<usize>,
 }
 
 /// `--strategy`.
@@ -169,6 +173,7 @@ pub fn run(a: &SenseProbeArgs, g: &Globals) -> Result<Outcome, CliError> {
             StrategyArg::Paper => Strategy::Paper,
             StrategyArg::QueryOnly => Strategy::QueryOnly,
         },
+        figure_at: a.figure_at,
     };
     let mut oracle = NoisyOracle::new(PolygonOracle::new(placed.clone()), a.noise, a.seed);
     let mut doc = json!({

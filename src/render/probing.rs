@@ -1,5 +1,7 @@
-//! A figure like Fig. 1 of Adler et al.: the known disk D, every p-disk, the condensed
-//! cp-disks' lines, the query set Q (filled dots: Q*, open: Q \ Q*) and the confirmed polygon.
+//! A figure like Fig. 1 of Adler et al.: the known disk D, the p-disks, the condensed
+//! cp-disks' lines, ∂R (orange), the query set Q (filled dots: Q*, open: Q \ Q*) and the
+//! confirmed polygon, either at the end of the run or after a given number of probes
+//! ([`crate::sensing::probing::ProbeOptions::figure_at`]).
 
 use super::{Style, Svg};
 use crate::geometry::{Point, Polygon};
@@ -25,8 +27,14 @@ pub fn reconstruction_svg(r: &Reconstruction, truth: Option<&Polygon>) -> String
     let lo = Point::new(d.center.x - d.radius, d.center.y - d.radius);
     let hi = Point::new(d.center.x + d.radius, d.center.y + d.radius);
     let mut svg = Svg::new(lo, hi, 720.0);
+    let at = r.figure.after_probes;
+    let when = if at < r.count() {
+        format!("; drawn after probe {at}")
+    } else {
+        String::new()
+    };
     svg.title(&format!(
-        "proximity probing: n = {}, k = {}, {} probes (bound 3.5n + k + 2 = {})",
+        "proximity probing: n = {}, k = {}, {} probes (bound 3.5n + k + 2 = {}){when}",
         r.vertices.len(),
         r.acute,
         r.count(),
@@ -36,8 +44,8 @@ pub fn reconstruction_svg(r: &Reconstruction, truth: Option<&Polygon>) -> String
     if let Some(t) = truth {
         svg.polygon(t, &Style::filled("#bbb", 0.6, "none"));
     }
-    // Every p-disk (dashed), the probe centres as small dots.
-    for p in &r.probes {
+    // Every p-disk taken by then (dashed), the probe centres as small dots.
+    for p in r.probes.iter().take(at) {
         if p.reading > 0.0 {
             svg.circle(&p.point, p.reading, &Style::stroke("#4a7fb5", 0.8).dashed());
         }
@@ -55,18 +63,23 @@ pub fn reconstruction_svg(r: &Reconstruction, truth: Option<&Polygon>) -> String
         svg.line(&(p - l * u), &(p + l * u), &Style::stroke("#888", 1.0));
         svg.dot(p, 2.5, "black");
     }
-    // The confirmed polygon.
-    if r.vertices.len() >= 3 {
+    // The confirmed polygon, at the end only (under way it is not known yet).
+    if r.vertices.len() >= 3 && at >= r.count() {
         svg.polygon_points(&r.vertices, &Style::stroke("#c0392b", 2.0));
     }
+    // ∂R.
+    for piece in &r.figure.region {
+        svg.polyline(piece, &Style::stroke("#e67e22", 2.0));
+    }
+    let ring = 4.0 / svg.scale();
     for (q, star) in &r.figure.query {
         if *star {
             svg.dot(q, 4.0, "#27ae60");
         } else {
-            svg.circle(q, 0.0, &Style::stroke("#27ae60", 1.5));
+            svg.circle(q, ring, &Style::stroke("#27ae60", 1.5));
         }
     }
-    for (i, p) in r.probes.iter().enumerate().take(40) {
+    for (i, p) in r.probes.iter().enumerate().take(at.min(40)) {
         svg.text(&p.point, &format!("{i}"), 10.0, "#4a7fb5");
     }
     svg.finish()

@@ -95,6 +95,10 @@ pub struct ProbeOptions {
     pub verify: bool,
     /// How Algorithm 1 chooses its probes.
     pub strategy: Strategy,
+    /// Take [`super::Reconstruction::figure`] once this many probes have been taken and the
+    /// ring has settled, instead of at the end (`None`), for a picture of the run under way:
+    /// at the end ∂R is the polygon itself and Q its vertices.
+    pub figure_at: Option<usize>,
 }
 
 /// How [`super::reconstruct`] chooses its probes.
@@ -111,7 +115,7 @@ pub enum Strategy {
 
 impl Default for ProbeOptions {
     /// Exact tolerances, a budget of 100 000 probes, the first probe at angle 0, verification
-    /// on, the paper's strategy.
+    /// on, the paper's strategy, the figure taken at the end.
     fn default() -> Self {
         ProbeOptions {
             tolerances: Tolerances::default(),
@@ -119,6 +123,7 @@ impl Default for ProbeOptions {
             start_angle: 0.0,
             verify: true,
             strategy: Strategy::Paper,
+            figure_at: None,
         }
     }
 }

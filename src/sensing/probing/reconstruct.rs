@@ -70,6 +70,12 @@ pub struct FigureState {
     pub open_disks: Vec<Disk>,
     /// Corners of ∂R not at confirmed vertices (Q), with whether each is in Q*.
     pub query: Vec<(Point, bool)>,
+    /// ∂R, the boundary of the neighbour-infeasible region (§II.D–E), as polylines: each
+    /// entry's piece of ∂S(i) from the corner with its predecessor to the corner with its
+    /// successor. Where ∂R runs along ∂D between two pieces, it is D's circle.
+    pub region: Vec<Vec<Point>>,
+    /// How many probes had been taken when the figure was taken.
+    pub after_probes: usize,
 }
 
 /// The paper's bound 3.5n + k + 2 (Theorem IV.9).
@@ -174,6 +180,8 @@ pub fn reconstruct(
         phase1: 0,
         baseline: opts.strategy == Strategy::QueryOnly,
         debug: std::env::var_os("PROBE_DEBUG").is_some(),
+        figure_at: opts.figure_at,
+        snapshot: None,
         epoch: 0,
         chains: std::cell::RefCell::new(Vec::new()),
     };
@@ -186,7 +194,7 @@ pub fn reconstruct(
         bound: probe_bound(vertices.len(), acute),
         acute,
         phase1_probes: run.phase1,
-        figure: run.figure(),
+        figure: run.snapshot.take().unwrap_or_else(|| run.figure()),
         probes: std::mem::take(&mut run.probes),
         vertices,
     })
@@ -458,6 +466,9 @@ struct Run<'o> {
     /// [`Strategy::QueryOnly`]: Phase 1's choice until every edge is confirmed.
     baseline: bool,
     debug: bool,
+    /// [`ProbeOptions::figure_at`], and the figure taken then.
+    figure_at: Option<usize>,
+    snapshot: Option<FigureState>,
     /// Bumped by every change to an entry's centre, radius, supporting lines or links, the
     /// inputs of [`Run::chain`].
     epoch: u64,
@@ -569,6 +580,9 @@ impl Run<'_> {
         };
         let id = self.link_after(after, en);
         self.settle(id)?;
+        if self.figure_at == Some(self.probes.len()) && self.snapshot.is_none() {
+            self.snapshot = Some(self.figure());
+        }
         Ok(id)
     }
 
@@ -1535,6 +1549,7 @@ impl Run<'_> {
     fn figure(&self) -> FigureState {
         let mut f = FigureState {
             disk: Some(self.disk),
+            after_probes: self.probes.len(),
             ..Default::default()
         };
         let Some(start) = self.e.iter().position(|e| e.alive) else {
@@ -1562,8 +1577,62 @@ impl Run<'_> {
                     f.query.push((x, Self::is_q_star(&c)));
                 }
             }
+            if self.len >= 2 {
+                if let Some(piece) = self.region_piece(i) {
+                    f.region.push(piece);
+                }
+                // A confirmed edge: ∂R runs along it between the two points.
+                if en.joined.is_some() {
+                    f.region.push(vec![en.c, self.e[self.next(i)].c]);
+                }
+            }
             i = self.next(i);
         }
         f
+    }
+
+    /// Entry k's piece of ∂R: chain(k) from where chain(prev k) enters S(k) to where chain(k)
+    /// enters S(next k) or leaves D, sampled along its arc. A link on a confirmed edge ends the
+    /// piece at the entry itself (the edge is drawn as a segment).
+    fn region_piece(&self, k: usize) -> Option<Vec<Point>> {
+        let ch = self.chain(k).ok()?;
+        let s0 = if self.e[self.prev(k)].joined.is_some() {
+            0.0
+        } else {
+            self.corner(self.prev(k)).ok()?.sk()
+        };
+        let s1 = if self.e[k].joined.is_some() {
+            ch.arclen
+        } else {
+            let end = match self.corner(k).ok()? {
+                Corner::Meet { x, .. } => x,
+                Corner::Gap { exit, .. } => exit,
+            };
+            self.param_on(&ch, end)
+        };
+        if !(s1 > s0 && (s1 - s0).is_finite()) {
+            return None;
+        }
+        let n = if ch.arclen > 0.0 { 32 } else { 0 };
+        let mut ss: Vec<f64> = (0..=n)
+            .map(|j| ch.arclen * j as f64 / n.max(1) as f64)
+            .filter(|&s| s > s0 && s < s1)
+            .collect();
+        ss.push(s0);
+        ss.push(s1);
+        ss.sort_by(f64::total_cmp);
+        Some(ss.into_iter().map(|s| ch.at(s).0).collect())
+    }
+
+    /// Arc length of a point of chain `ch` (for ordering the samples of a piece).
+    fn param_on(&self, ch: &Chain, x: Point) -> f64 {
+        let on_in = (x - ch.a).dot(&ch.din);
+        if on_in <= 0.0 && (ch.a + on_in * ch.din - x).norm() <= 1e-9 * self.disk.radius {
+            return on_in;
+        }
+        if let Some(s) = ch.arc_param(x) {
+            return s;
+        }
+        ch.arclen + (x - ch.b).dot(&ch.dout).max(0.0)
     }
 }

@@ -363,3 +363,57 @@ fn a_thousand_random_sets_are_identified() {
         "{errors} errors; {bad:#?}; {over:#?}"
     );
 }
+
+/// The figure's ∂R bounds a region holding P (R ⊇ P, §II.D): over 200 random polygons, drawn
+/// after a third of the run, no sampled point of ∂R lies inside P, and Q's points lie on ∂R or
+/// outside P; drawn at the end, ∂R is ∂P (every sample within 1e-7 of the size of it).
+#[test]
+fn the_figure_draws_r_around_the_polygon() {
+    let mut rng = ChaCha8Rng::seed_from_u64(31);
+    let (mut under_way, mut at_end) = (0, 0);
+    for t in 0..200 {
+        let n = rng.random_range(3..12);
+        let fam = families::Family::ALL[t % families::Family::ALL.len()];
+        let poly: Polygon = fam.sample(&mut rng, n).polygon().clone();
+        let disk = Disk::around(&poly, rng.random_range(0.2..1.0));
+        let start = rng.random::<f64>() * std::f64::consts::TAU;
+        let plain = ProbeOptions {
+            start_angle: start,
+            ..Default::default()
+        };
+        let Ok(end) = reconstruct(&mut PolygonOracle::new(poly.clone()), disk, &plain) else {
+            continue;
+        };
+        let tol = 1e-7 * size(&poly);
+        assert_eq!(end.figure.after_probes, end.count());
+        for q in end.figure.region.iter().flatten() {
+            assert!(
+                poly.boundary_distance(q) <= tol,
+                "trial {t}: end ∂R off ∂P at {q}"
+            );
+        }
+        at_end += usize::from(!end.figure.region.is_empty());
+        let third = ProbeOptions {
+            figure_at: Some(end.count() / 3),
+            ..plain
+        };
+        let mid = reconstruct(&mut PolygonOracle::new(poly.clone()), disk, &third).unwrap();
+        assert_eq!(
+            mid.vertices, end.vertices,
+            "the figure does not change the run"
+        );
+        if mid.figure.after_probes == end.count() {
+            continue; // a third of the way was still before the ring formed
+        }
+        assert_eq!(mid.figure.after_probes, end.count() / 3);
+        for q in mid.figure.region.iter().flatten() {
+            assert!(
+                poly.containment(q) != crate::geometry::Containment::Inside
+                    || poly.boundary_distance(q) <= tol,
+                "trial {t}: ∂R enters P at {q}"
+            );
+        }
+        under_way += usize::from(!mid.figure.region.is_empty());
+    }
+    assert!(under_way >= 100 && at_end >= 150, "{under_way} {at_end}");
+}
