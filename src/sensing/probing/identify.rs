@@ -217,7 +217,16 @@ pub fn identify(
             }
         }
     }
-    let fit_tol = w.tol_match;
+    // With noisy readings (tolerances widened past the exact ones) every survivor is re-posed
+    // to fit all readings and kept only within half a point tolerance (4ε for
+    // `Tolerances::for_noise`): the match tolerance, 1e3 point tolerances, is what lets P survive
+    // its first edge's error, and would let other members survive with it.
+    let noisy = opts.tolerances.point > super::Tolerances::default().point;
+    let (fit_tol, refit_tol) = if noisy {
+        (0.5 * tol.point, 0.5 * tol.point)
+    } else {
+        (w.tol_match, REFIT_FIT * disk.radius)
+    };
     // Hypotheses are checked against the readings since `from`; one that misses them by less
     // than REFIT_MISS is re-posed to fit every reading so far before it is given up.
     let filter = |placed: &mut Vec<Placed>, probes: &[ProbeRecord], from: usize| {
@@ -228,7 +237,7 @@ pub fn identify(
                 if miss <= fit_tol {
                     Some(p)
                 } else if miss <= REFIT_MISS * disk.radius {
-                    p.refit(&members[p.m], probes, disk.radius, REFIT_FIT * disk.radius)
+                    p.refit(&members[p.m], probes, disk.radius, refit_tol)
                 } else {
                     None
                 }

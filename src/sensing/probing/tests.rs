@@ -417,3 +417,77 @@ fn the_figure_draws_r_around_the_polygon() {
     }
     assert!(under_way >= 100 && at_end >= 150, "{under_way} {at_end}");
 }
+
+/// Algorithm 2 under bounded noise never panics or loops: over 300 random sets with ε from
+/// 1e-9 to 1e-3 of D's radius, every run returns within its budget, and an answer's named
+/// member, at the pose given, explains every reading to within identify's match tolerance
+/// (1e3 of the widened point tolerances; checked here from the member's own polygon). Prints how many answered, how many of those named the
+/// probed member (or one congruent to it), and the worst vertex error of those in units of ε
+/// (docs/probing.md, Status).
+#[test]
+fn noisy_identification_ends_with_an_answer_or_a_typed_error() {
+    let mut rng = ChaCha8Rng::seed_from_u64(6);
+    let (mut answered, mut right, mut errs) = (0, 0, Vec::new());
+    for t in 0..300 {
+        let m = [2usize, 5, 10, 20, 50][t % 5];
+        let (set, pick, placed, disk, start) = random_identify_case(&mut rng, m);
+        let eps = 10f64.powf(rng.random_range(-9.0..-3.0)) * disk.radius;
+        let tol = Tolerances::for_noise(eps, disk.radius);
+        let opts = ProbeOptions {
+            tolerances: tol,
+            start_angle: start,
+            max_probes: 200,
+            ..Default::default()
+        };
+        let mut o = NoisyOracle::new(PolygonOracle::new(placed.clone()), eps, t as u64);
+        match identify(&mut o, disk, &set, false, &opts) {
+            Ok(id) => {
+                assert!(id.count() <= 200);
+                let got = set[id.index].transformed(&id.pose);
+                // identify's match tolerance: 1e3 point tolerances, or 1e-9 of the longest edge.
+                let e_max = set
+                    .iter()
+                    .flat_map(|p| p.edges().map(|(a, b)| (b - a).norm()).collect::<Vec<_>>())
+                    .fold(0.0, f64::max);
+                let fit = (1e3 * tol.point * disk.radius).max(1e-9 * e_max);
+                for pr in &id.probes {
+                    let b = got.boundary_distance(&pr.point);
+                    let inside = got.containment(&pr.point) == crate::geometry::Containment::Inside;
+                    let d = if inside { -b } else { b };
+                    assert!(
+                        (d - pr.reading).abs() <= fit * (1.0 + 1e-9),
+                        "run {t}: the answer is {d} from probe {} which read {}",
+                        pr.index,
+                        pr.reading
+                    );
+                }
+                answered += 1;
+                if id.index == pick || congruent(&set[id.index], &set[pick], 1e-9 * size(&placed)) {
+                    right += 1;
+                    let err = vertex_match(&placed, got.vertices()) / eps;
+                    errs.push(err);
+                } else if std::env::var_os("ID_NOISE").is_some() {
+                    eprintln!(
+                        "run {t}: ε/R {:.1e}, |Γ| {m}: named {} for {pick}",
+                        eps / disk.radius,
+                        id.index
+                    );
+                }
+            }
+            Err(e) => assert!(!e.to_string().is_empty()),
+        }
+    }
+    errs.sort_by(f64::total_cmp);
+    let q = |f: f64| {
+        errs.get(((errs.len() as f64 - 1.0) * f) as usize)
+            .copied()
+            .unwrap_or(0.0)
+    };
+    eprintln!(
+        "noisy identification: {answered} of 300 answered, {right} naming the probed member \
+         (vertex error in ε: median {:.3e}, 90% {:.3e}, worst {:.3e})",
+        q(0.5),
+        q(0.9),
+        q(1.0)
+    );
+}
