@@ -140,26 +140,9 @@ fn sweep_count(part: &ConvexPolygon, first: &Cone, rest: &[HalfPlane], scale: f6
         if !(fc <= fp && fc <= fnx) {
             continue;
         }
-        let (mut lo, mut hi) = ((i as f64 - 1.0) * step, (i as f64 + 1.0) * step);
-        let g = 0.5 * (5f64.sqrt() - 1.0);
-        let (mut x1, mut x2) = (hi - g * (hi - lo), lo + g * (hi - lo));
-        let (mut f1, mut f2) = (resid(x1), resid(x2));
-        for _ in 0..80 {
-            if f1 < f2 {
-                hi = x2;
-                x2 = x1;
-                f2 = f1;
-                x1 = hi - g * (hi - lo);
-                f1 = resid(x1);
-            } else {
-                lo = x1;
-                x1 = x2;
-                f1 = f2;
-                x2 = lo + g * (hi - lo);
-                f2 = resid(x2);
-            }
-        }
-        add(0.5 * (lo + hi), &mut roots);
+        let (lo, hi) = ((i as f64 - 1.0) * step, (i as f64 + 1.0) * step);
+        let x = crate::geometry::golden_section_min(&resid, lo, hi, 80).expect("finite residuals");
+        add(x, &mut roots);
     }
     roots.len()
 }

@@ -851,33 +851,13 @@ struct FirstVertexProbe {
 impl FirstVertexProbe {
     /// Every s in [0, len] at which `place(s)` (a member with v_1 = base + s·d) reads what
     /// the probe read. The distance from a fixed point to a convex polygon translated by s·d is
-    /// convex in s, so there are at most two: the minimum is bracketed by a golden-section
-    /// search, and each side is bisected.
+    /// convex in s, so there are at most two: the minimum is found by a golden-section search,
+    /// and each side is bisected.
     fn positions(&self, len: f64, place: impl Fn(f64) -> Option<Placed>) -> Vec<f64> {
         let g = |s: f64| place(s).map_or(f64::NAN, |p| p.reading(self.x) - self.reading);
-        let (mut a, mut b) = (0.0, len);
-        let phi = 0.5 * (5f64.sqrt() - 1.0);
-        let (mut c, mut e) = (b - phi * (b - a), a + phi * (b - a));
-        let (mut gc, mut ge) = (g(c), g(e));
-        for _ in 0..80 {
-            if !(gc.is_finite() && ge.is_finite()) {
-                return Vec::new();
-            }
-            if gc < ge {
-                b = e;
-                e = c;
-                ge = gc;
-                c = b - phi * (b - a);
-                gc = g(c);
-            } else {
-                a = c;
-                c = e;
-                gc = ge;
-                e = a + phi * (b - a);
-                ge = g(e);
-            }
-        }
-        let s_min = 0.5 * (a + b);
+        let Some(s_min) = crate::geometry::golden_section_min(g, 0.0, len, 80) else {
+            return Vec::new();
+        };
         let g_min = g(s_min);
         let mut out = Vec::new();
         if !g_min.is_finite() {
