@@ -383,10 +383,13 @@ impl Placed {
     }
 
     /// The same member re-posed to fit every reading (Gauss-Newton on the pose, numerical
-    /// derivatives), if it then fits all to `tol`. See [`REFIT_MISS`].
+    /// derivatives), if it then fits all to `tol`. See [`REFIT_MISS`]. The derivative steps are
+    /// small (1e-9 of the disk's radius and 1e-9 rad): a probe that read nearly zero sits next
+    /// to a vertex, where the distance's gradient jumps, and wider steps straddling the jump
+    /// left P's own fit stuck at 1e-8 (seed 12, set 776).
     fn refit(&self, mm: &Member, probes: &[ProbeRecord], scale: f64, tol: f64) -> Option<Placed> {
         let mut cur = self.clone();
-        for _ in 0..12 {
+        for _ in 0..40 {
             if cur.misfit(probes) <= tol {
                 return Some(cur);
             }
@@ -395,7 +398,7 @@ impl Placed {
                 .iter()
                 .map(|pr| cur.signed(pr.point) - pr.reading)
                 .collect();
-            let (h_t, h_a) = (1e-7 * scale, 1e-7);
+            let (h_t, h_a) = (1e-9 * scale, 1e-9);
             let p0 = cur.pose;
             let mut jac = vec![[0.0; 3]; probes.len()];
             for (c, h) in [h_t, h_t, h_a].into_iter().enumerate() {

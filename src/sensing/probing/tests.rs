@@ -346,12 +346,10 @@ fn identify_never_names_a_wrong_member() {
 }
 
 /// Algorithm 2 over 1000 random sets: every one identified within 2n + 2 probes, and none
-/// named wrongly. (`ID_ERRORS=1` prints each typed error.)
-///
-/// Known failing (docs/probing.md, "Status"): one set of these 1000 stops with a typed error;
-/// over six seeds, 7 of 6000 do, none is named wrongly and none goes over 2n + 2.
+/// named wrongly. (`ID_ERRORS=1` prints each typed error. Over six seeds, 4 of 6000 sets stop
+/// with a typed error, none is named wrongly and none goes over 2n + 2; docs/probing.md,
+/// "Status".)
 #[test]
-#[ignore = "1 of these 1000 sets stops with a typed error (docs/probing.md, Status)"]
 fn a_thousand_random_sets_are_identified() {
     let (right, errors, bad, over) = identify_sets(1000, 12);
     eprintln!(
