@@ -100,7 +100,10 @@ impl Member {
 /// π/2) a probe on the extension of the current edge is nearest to the vertex itself, not to the
 /// next edge. We turn the probe direction clockwise by ψ chosen so that every candidate exterior
 /// angle φ satisfies φ − π/2 < ψ < φ; when no such ψ exists (candidates spanning more than π/2)
-/// a reading that hits the vertex costs one more probe. Reflections: with `reflections` the set
+/// a reading that hits the vertex costs one more probe. With tolerances widened for noise
+/// (`Tolerances::for_noise`), the answer is confirmed before it is returned by one probe off
+/// each of its vertices (n more, so noisy runs can exceed 2n + 2); a member that does not then
+/// fit every reading is dropped. Reflections: with `reflections` the set
 /// is augmented by the members' mirror images (§V, Remark).
 ///
 /// ```
@@ -247,6 +250,7 @@ pub fn identify(
     };
     filter(&mut placed, &w.probes, 0);
     let mut k = 0usize;
+    let mut confirmed = false;
     loop {
         if placed.is_empty() {
             return Err(ProbingError::NotIdentified {
@@ -256,7 +260,38 @@ pub fn identify(
         }
         // Identified when every consistent hypothesis is the same polygon at the same place.
         let p0 = &placed[0];
-        if placed.iter().all(|p| p.same_as(p0, 1e3 * fit_tol)) {
+        let agreed = placed.iter().all(|p| p.same_as(p0, 1e3 * fit_tol));
+        if agreed && noisy && !confirmed {
+            // With noise the readings so far may fit a member that is not P as well as P
+            // itself (which may have been dropped). One probe off each vertex of the answer,
+            // along its outward bisector, e_min/4 out: P, if it is another member or elsewhere,
+            // reads differently at one of them, or the probe lands inside it.
+            confirmed = true;
+            let seen = w.probes.len();
+            let pts: Vec<Point> = (0..p0.world.len())
+                .map(|k| {
+                    let (a, v, b) = (
+                        p0.vertex(k + p0.world.len() - 1),
+                        p0.vertex(k),
+                        p0.vertex(k + 1),
+                    );
+                    let n = rot90((v - a).normalize()) + rot90((b - v).normalize());
+                    v + 0.25 * e_min * n.normalize()
+                })
+                .collect();
+            for x in pts {
+                w.read(x).map_err(|e| match e {
+                    ProbingError::ProbeInside { .. } => ProbingError::NotIdentified {
+                        probes: w.probes.len(),
+                        what: "a probe confirming the answer landed inside the part".into(),
+                    },
+                    e => e,
+                })?;
+            }
+            filter(&mut placed, &w.probes, seen);
+            continue;
+        }
+        if agreed {
             let mm = &members[p0.m];
             let mut consistent: Vec<(usize, bool)> = placed
                 .iter()

@@ -416,12 +416,12 @@ fn the_figure_draws_r_around_the_polygon() {
     assert!(under_way >= 100 && at_end >= 150, "{under_way} {at_end}");
 }
 
-/// Algorithm 2 under bounded noise never panics or loops: over 300 random sets with ε from
-/// 1e-9 to 1e-3 of D's radius, every run returns within its budget, and an answer's named
-/// member, at the pose given, explains every reading to within identify's match tolerance
-/// (1e3 of the widened point tolerances; checked here from the member's own polygon). Prints how many answered, how many of those named the
-/// probed member (or one congruent to it), and the worst vertex error of those in units of ε
-/// (docs/probing.md, Status).
+/// Algorithm 2 under bounded noise never panics or loops, and never names a wrong member: over
+/// 300 random sets with ε from 1e-9 to 1e-3 of D's radius, every run returns within its
+/// budget; an answer's member, at the pose given, explains every reading to within identify's
+/// match tolerance (1e3 of the widened point tolerances; checked here from the member's own
+/// polygon), and is the probed member or one congruent to it. Prints how many answered and
+/// their vertex errors in units of ε (docs/probing.md, Status).
 #[test]
 fn noisy_identification_ends_with_an_answer_or_a_typed_error() {
     let mut rng = ChaCha8Rng::seed_from_u64(6);
