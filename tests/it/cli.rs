@@ -323,3 +323,57 @@ fn render_draws_a_log_with_its_cone_rays_and_candidates() {
     assert_eq!(bad.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&bad.stderr).contains("fake.mcap"));
 }
+
+/// `sense probe --figure-at N --svg` draws the run as it stood after N probes: the title says
+/// so, ∂R is drawn (orange polylines), and only the first N p-disks are; the run itself, and
+/// its JSON, are those of the run without the flag.
+#[test]
+fn sense_probe_draws_the_figure_under_way() {
+    let dir = scratch("figure_at");
+    let (mid, end) = (dir.join("mid.svg"), dir.join("end.svg"));
+    let args = |svg: &std::path::Path, at: Option<&str>| {
+        let mut a = vec![
+            "sense",
+            "probe",
+            "--part",
+            "worlds/parts.toml#random_convex_b",
+            "--pose",
+            "0,0,20deg",
+            "--json",
+            "--svg",
+        ];
+        a.push(svg.to_str().unwrap());
+        if let Some(n) = at {
+            a.extend(["--figure-at", n]);
+        }
+        a.iter().map(|s| s.to_string()).collect::<Vec<_>>()
+    };
+    let run = |a: Vec<String>| {
+        let refs: Vec<&str> = a.iter().map(String::as_str).collect();
+        let out = tabletop(&refs);
+        assert_eq!(
+            out.status.code(),
+            Some(0),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        json_of(&out)
+    };
+    let with = run(args(&mid, Some("9")));
+    let without = run(args(&end, None));
+    assert_eq!(with["probes"], without["probes"]);
+    assert_eq!(with["vertices"], without["vertices"]);
+    let (m, e) = (
+        std::fs::read_to_string(&mid).unwrap(),
+        std::fs::read_to_string(&end).unwrap(),
+    );
+    assert!(m.contains("drawn after probe 9") && !e.contains("drawn after"));
+    assert!(m.contains("#e67e22"), "∂R is drawn");
+    let dashed = |s: &str| s.matches("stroke-dasharray").count();
+    assert!(
+        dashed(&m) < dashed(&e),
+        "{} p-disks under way, {} at the end",
+        dashed(&m),
+        dashed(&e)
+    );
+}
