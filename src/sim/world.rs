@@ -654,19 +654,10 @@ impl SimWorld {
 
     /// After a real step: counts quiet steps and puts the world to rest after [`REST_TIME`].
     fn update_rest(&mut self) {
-        let dt = self.dt;
-        let mut quiet = self.rest.enabled && !self.kinematic_moving();
-        for k in 0..self.parts.len() {
-            let pose = self.part_pose(k);
-            let (v, w) = self.part_velocity(k);
-            let p = &self.parts[k];
-            let from = self.rest.anchor[k];
-            let r = p.radius;
-            let moved = (pose.apply(&p.com_local) - from.apply(&p.com_local)).norm()
-                + r * (pose.theta - from.theta).abs();
-            let speed = (v.norm() + r * w.abs()) * dt;
-            quiet &= moved.max(speed) <= REST_DISPLACEMENT * r;
+        if !self.rest.enabled {
+            return;
         }
+        let quiet = !self.kinematic_moving() && (0..self.parts.len()).all(|k| self.stands_still(k));
         if quiet {
             self.rest.quiet += 1;
         } else {
@@ -675,10 +666,23 @@ impl SimWorld {
                 self.rest.anchor[k] = self.part_pose(k);
             }
         }
-        if self.rest.quiet as f64 * dt >= REST_TIME {
+        if self.rest.quiet as f64 * self.dt >= REST_TIME {
             self.rest.asleep = true;
             self.rest.pushes = self.parts.iter().map(|p| p.push).collect();
         }
+    }
+
+    /// Whether part k has stayed within [`REST_DISPLACEMENT`] of where the quiet window began,
+    /// and would over one more step at its velocities.
+    fn stands_still(&self, k: usize) -> bool {
+        let (pose, (v, w)) = (self.part_pose(k), self.part_velocity(k));
+        let p = &self.parts[k];
+        let from = self.rest.anchor[k];
+        let r = p.radius;
+        let moved = (pose.apply(&p.com_local) - from.apply(&p.com_local)).norm()
+            + r * (pose.theta - from.theta).abs();
+        let speed = (v.norm() + r * w.abs()) * self.dt;
+        moved.max(speed) <= REST_DISPLACEMENT * r
     }
 
     /// Simulation time (s).
