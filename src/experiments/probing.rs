@@ -2,10 +2,9 @@
 //! Algorithm 1 beside its bound 3.5n + k + 2, and of Algorithm 2 beside 2n + 2.
 
 use super::{parallel, ExperimentError, ExperimentParams, ExperimentResult, ExperimentSpec};
-use crate::geometry::ConvexPolygon;
 use crate::sensing::probing::{
-    acute_angles, identify, probe_bound, reconstruct, vertex_mismatch, Disk, Family, PolygonOracle,
-    ProbeOptions, Strategy,
+    acute_angles, identify, identify_case, probe_bound, reconstruct, vertex_mismatch, Disk, Family,
+    IdentifyCase, PolygonOracle, ProbeOptions, Strategy,
 };
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -84,22 +83,15 @@ fn reconstruct_run(rng: &mut ChaCha8Rng, fam: Family, n: usize) -> ProbeRun {
 
 /// Algorithm 2 on a random set of `m` disc polygons, one of them placed at a random pose.
 fn identify_run(rng: &mut ChaCha8Rng, m: usize) -> ProbeRun {
-    let set: Vec<ConvexPolygon> = (0..m)
-        .map(|_| {
-            let n = rng.random_range(3..12);
-            Family::Disc.sample(rng, n)
-        })
-        .collect();
-    let pick = rng.random_range(0..m);
-    let pose = crate::geometry::Pose::new(
-        rng.random_range(-5.0..5.0),
-        rng.random_range(-5.0..5.0),
-        rng.random::<f64>() * std::f64::consts::TAU,
-    );
-    let placed = set[pick].transformed(&pose);
-    let disk = Disk::around(&placed, rng.random_range(0.2..1.0));
+    let IdentifyCase {
+        set,
+        pick,
+        placed,
+        disk,
+        start,
+    } = identify_case(rng, m, |_| Family::Disc);
     let opts = ProbeOptions {
-        start_angle: rng.random::<f64>() * std::f64::consts::TAU,
+        start_angle: start,
         max_probes: 200,
         ..Default::default()
     };

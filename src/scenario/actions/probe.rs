@@ -12,8 +12,8 @@ use super::super::run::{Runner, Stop};
 use crate::geometry::{Point, Polygon};
 use crate::log::{self, Disc, Label, Level, LogError, Polyline, Rgba, SceneEntity};
 use crate::sensing::probing::{
-    probe_bound, reconstruct, Disk, NoisyOracle, ProbeOptions, ProbeOracle, ProbeRecord,
-    Reconstruction, RecordingOracle, Tolerances,
+    acute_angles, probe_bound, reconstruct, vertex_mismatch, Disk, NoisyOracle, ProbeOptions,
+    ProbeOracle, ProbeRecord, Reconstruction, RecordingOracle, Tolerances,
 };
 use crate::sensing::scene::SceneProbe;
 use rand::Rng;
@@ -61,38 +61,6 @@ const READING: Rgba = Rgba::new(0.58, 0.20, 0.72, 0.8);
 const FINGER: Rgba = Rgba::new(0.58, 0.20, 0.72, 0.3);
 /// The reconstructed polygon.
 const RECONSTRUCTED: Rgba = Rgba::rgb(0.10, 0.60, 0.20);
-
-/// Number of acute interior angles of a convex polygon: the paper's k.
-fn acute(poly: &Polygon) -> usize {
-    let vs = poly.vertices();
-    let n = vs.len();
-    (0..n)
-        .filter(|&i| {
-            let a = vs[(i + n - 1) % n] - vs[i];
-            let b = vs[(i + 1) % n] - vs[i];
-            // A right angle tilted by rounding is not acute.
-            a.dot(&b) > 1e-9 * a.norm() * b.norm()
-        })
-        .count()
-}
-
-/// The largest distance from a vertex of either list to the nearest vertex of the other (the
-/// vertex sets' Hausdorff distance); infinite if either is empty.
-fn vertex_error(a: &[Point], b: &[Point]) -> f64 {
-    let one_way = |p: &[Point], q: &[Point]| {
-        p.iter()
-            .map(|x| {
-                q.iter()
-                    .map(|y| (x - y).norm())
-                    .fold(f64::INFINITY, f64::min)
-            })
-            .fold(0.0, f64::max)
-    };
-    if a.is_empty() || b.is_empty() {
-        return f64::INFINITY;
-    }
-    one_way(a, b).max(one_way(b, a))
-}
 
 /// Whether every probe lies outside the true polygon, judged by the polygon itself (exact
 /// predicates), not by the reading: `Ok` with the smallest distance from a probe to the
@@ -206,7 +174,7 @@ impl Runner<'_> {
         let what_shape = format!(
             "probe `{probe}` reconstructs `{part}` at its pose: every vertex within {tol:.3e} units ({tolerance:.1e} of its size)"
         );
-        let (n, k) = (truth.len(), acute(&truth));
+        let (n, k) = (truth.len(), acute_angles(truth.vertices()));
         let bound = probe_bound(n, k);
         let what_count = format!(
             "probe `{probe}` determines `{part}` within 3.5n + k + 2 = {bound} probes (n = {n}, k = {k})"
@@ -325,7 +293,7 @@ impl Runner<'_> {
         [what_shape, what_count]: [String; 2],
     ) -> Result<(), Stop> {
         let t = self.sim.time();
-        let err = vertex_error(truth.vertices(), &r.vertices);
+        let err = vertex_mismatch(truth.vertices(), &r.vertices);
         let same_n = r.vertices.len() == truth.len();
         self.log_estimate(
             t,
@@ -388,31 +356,6 @@ impl Runner<'_> {
 mod tests {
     use super::*;
     use crate::geometry::pt;
-
-    #[test]
-    fn acute_counts_angles_below_a_right_angle() {
-        // Closed forms: a right triangle has two acute angles, a rectangle none, an
-        // equilateral triangle three.
-        let right = Polygon::new(vec![pt(0.0, 0.0), pt(60.0, 0.0), pt(0.0, 35.0)]).unwrap();
-        assert_eq!(acute(&right), 2);
-        let rect =
-            Polygon::new(vec![pt(0.0, 0.0), pt(6.0, 0.0), pt(6.0, 3.0), pt(0.0, 3.0)]).unwrap();
-        assert_eq!(acute(&rect), 0);
-        let h = 3f64.sqrt() / 2.0;
-        let eq = Polygon::new(vec![pt(0.0, 0.0), pt(1.0, 0.0), pt(0.5, h)]).unwrap();
-        assert_eq!(acute(&eq), 3);
-    }
-
-    #[test]
-    fn vertex_error_is_the_hausdorff_distance_of_the_vertex_sets() {
-        let a = [pt(0.0, 0.0), pt(1.0, 0.0)];
-        let b = [pt(0.0, 0.5), pt(1.0, 0.0), pt(4.0, 0.0)];
-        // From b: (4, 0) is 3 from (1, 0); from a: every vertex within 0.5.
-        assert_eq!(vertex_error(&a, &b), 3.0);
-        assert_eq!(vertex_error(&b, &a), 3.0);
-        assert_eq!(vertex_error(&a, &a), 0.0);
-        assert!(vertex_error(&a, &[]).is_infinite());
-    }
 
     #[test]
     fn records_outside_names_probes_inside_on_the_boundary_or_reading_inside() {

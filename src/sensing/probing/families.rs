@@ -170,3 +170,50 @@ impl Family {
         Some(p)
     }
 }
+
+/// A random case for Algorithm 2: a set Γ and the member placed in the world.
+#[derive(Clone, Debug)]
+pub struct IdentifyCase {
+    /// Γ, each member in its own frame.
+    pub set: Vec<ConvexPolygon>,
+    /// Index of the member that was placed.
+    pub pick: usize,
+    /// That member at its pose.
+    pub placed: ConvexPolygon,
+    /// A known disk around it.
+    pub disk: super::Disk,
+    /// Where on ∂D the first probe goes (radians).
+    pub start: f64,
+}
+
+/// Draws an [`IdentifyCase`]: `m` members of 3 to 11 vertices, each from the family `family`
+/// draws, one of them at a pose uniform in [−5, 5]² × [0, 2π), a disk around it with a
+/// margin uniform in [0.2, 1) ([`super::Disk::around`]), and a start angle.
+pub fn identify_case<R: Rng>(
+    rng: &mut R,
+    m: usize,
+    mut family: impl FnMut(&mut R) -> Family,
+) -> IdentifyCase {
+    let set: Vec<ConvexPolygon> = (0..m)
+        .map(|_| {
+            let n = rng.random_range(3..12);
+            family(rng).sample(rng, n)
+        })
+        .collect();
+    let pick = rng.random_range(0..m);
+    let pose = Pose::new(
+        rng.random_range(-5.0..5.0),
+        rng.random_range(-5.0..5.0),
+        rng.random::<f64>() * TAU,
+    );
+    let placed = set[pick].transformed(&pose);
+    let disk = super::Disk::around(&placed, rng.random_range(0.2..1.0));
+    let start = rng.random::<f64>() * TAU;
+    IdentifyCase {
+        set,
+        pick,
+        placed,
+        disk,
+        start,
+    }
+}

@@ -607,10 +607,10 @@ fn first_edge(
             probes: w.probes.len(),
             what: "the first two probe disks have no common tangent".into(),
         })?;
-    let (xb, rb, tb, xs, rs) = if r1 >= r0 {
-        (x1, r1, t.t2, x0, r0)
+    let (xb, rb, tb) = if r1 >= r0 {
+        (x1, r1, t.t2)
     } else {
-        (x0, r0, t.t1, x1, r1)
+        (x0, r0, t.t1)
     };
     // p_{0,1}: the intersection of the two circles on P's side.
     let p01 = circle_circle(x0, r0, x1, r1, 1e-12 * rd)
@@ -647,15 +647,7 @@ fn first_edge(
     let r3 = w.read(x3 + nudge * (((x0.coords + x1.coords) / 2.0 - x3.coords).normalize()))?;
     if r3 <= zero {
         // The vertex p_{0,1}; C_2 touches one of its edges: the tangent from p_{0,1} to C_2.
-        let both = tangent_edge(p01, x2, r2, &[x0, x1], &cone)?;
-        return Ok(both
-            .into_iter()
-            .map(|(point, normal)| Start {
-                point,
-                normal,
-                vertex: Some(p01),
-            })
-            .collect());
+        return tangent_edge(p01, x2, r2, &cone);
     }
     // C_3 is tangent to L_{1,2}, the paper says, which is then the first edge, and its
     // intersection with C_0 its endpoint. Decision: that does not always hold. With C_0 and C_1
@@ -683,7 +675,6 @@ fn first_edge(
             probes: w.probes.len(),
             what: "no common tangent of the second and third probe disks".into(),
         })?;
-    let _ = (xs, rs);
     Ok(vec![Start {
         point: l12.t2,
         normal: out(l12.t2, x2),
@@ -756,15 +747,10 @@ fn edges_from_disks(disks: &[(Point, f64)], tol: f64) -> Vec<Start> {
     out
 }
 
-/// The edges through a confirmed vertex `v` tangent to the probe disk (c, r): both tangents
-/// from `v`, the one along which the earlier probe disks through `v` are least entered first.
-fn tangent_edge(
-    v: Point,
-    c: Point,
-    r: f64,
-    others: &[Point],
-    cone: &[Vector],
-) -> Result<Vec<(Point, Vector)>, ProbingError> {
+/// The edges through a confirmed vertex `v` tangent to the probe disk (c, r), as starts with
+/// `v` for their vertex: both tangents from `v`, the one along which the probe disks through
+/// `v` (normals `cone`) are least entered first.
+fn tangent_edge(v: Point, c: Point, r: f64, cone: &[Vector]) -> Result<Vec<Start>, ProbingError> {
     let dv = c - v;
     let dist = dv.norm();
     if dist <= r {
@@ -787,10 +773,16 @@ fn tangent_edge(
         let normal = (c - tp).normalize();
         both.push((bad, tp, normal));
     }
-    let _ = others;
     // Both tangents can pass the test; the readings that follow tell them apart.
     both.sort_by(|a, b| a.0.total_cmp(&b.0));
-    Ok(both.into_iter().map(|(_, tp, n)| (tp, n)).collect())
+    Ok(both
+        .into_iter()
+        .map(|(_, point, normal)| Start {
+            point,
+            normal,
+            vertex: Some(v),
+        })
+        .collect())
 }
 
 /// Case (b) of Lemma V.3: a vertex `v` whose normal cone holds `cone`: one probe at distance
@@ -804,20 +796,19 @@ fn edge_at_vertex(
     // The extreme pair of normals.
     let mut cone: Vec<Vector> = cone.to_vec();
     for _ in 0..4 {
-        let (mut ia, mut ib, mut best) = (0, 0, -2.0);
+        // nb: the counterclockwise end of the pair (na, nb) with the largest cross(na, nb).
+        let (mut ib, mut best) = (0, -2.0);
         for i in 0..cone.len() {
             for j in 0..cone.len() {
                 let c = cross(&cone[i], &cone[j]);
                 if c > best {
                     best = c;
-                    ia = i;
                     ib = j;
                 }
             }
         }
-        let (na, nb) = (cone[ia], cone[ib]);
         // Rotate nb a quarter turn away from na (counterclockwise, since cross(na, nb) > 0).
-        let _ = na;
+        let nb = cone[ib];
         let wdir = rot90(nb);
         let delta = 0.5 * e_min;
         let x = v + delta * wdir;
@@ -834,15 +825,7 @@ fn edge_at_vertex(
             cone.push((x - v).normalize());
             continue;
         }
-        let both = tangent_edge(v, x, r, &[], &cone)?;
-        return Ok(both
-            .into_iter()
-            .map(|(point, normal)| Start {
-                point,
-                normal,
-                vertex: Some(v),
-            })
-            .collect());
+        return tangent_edge(v, x, r, &cone);
     }
     Err(ProbingError::NotIdentified {
         probes: w.probes.len(),

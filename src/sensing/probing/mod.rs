@@ -18,7 +18,7 @@ mod reconstruct;
 
 pub use disk::Disk;
 pub use error::ProbingError;
-pub use families::Family;
+pub use families::{identify_case, Family, IdentifyCase};
 pub use identify::{identify, Identification};
 pub use options::{ProbeOptions, Strategy, Tolerances};
 pub use oracle::{NoisyOracle, PolygonOracle, ProbeOracle, ProbeRecord, RecordingOracle};

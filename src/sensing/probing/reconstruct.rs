@@ -96,9 +96,13 @@ pub fn acute_angles(vs: &[Point]) -> usize {
         .count()
 }
 
-/// The largest distance from a vertex of either list to the nearest vertex of the other: how far
-/// a reconstruction's vertices are from the true ones (∞ when one list is empty).
+/// The largest distance from a vertex of either list to the nearest vertex of the other (the
+/// vertex sets' Hausdorff distance): how far a reconstruction's vertices are from the true ones
+/// (∞ when either list is empty).
 pub(crate) fn vertex_mismatch(a: &[Point], b: &[Point]) -> f64 {
+    if a.is_empty() || b.is_empty() {
+        return f64::INFINITY;
+    }
     let one_way = |a: &[Point], b: &[Point]| {
         a.iter()
             .map(|p| {

@@ -11,6 +11,33 @@ fn vertex_match(truth: &Polygon, got: &[Point]) -> f64 {
     vertex_mismatch(truth.vertices(), got)
 }
 
+/// Closed forms: a right triangle has two acute angles, a rectangle none, an equilateral
+/// triangle three.
+#[test]
+fn acute_angles_counts_angles_below_a_right_angle() {
+    assert_eq!(
+        acute_angles(&[pt(0.0, 0.0), pt(60.0, 0.0), pt(0.0, 35.0)]),
+        2
+    );
+    assert_eq!(
+        acute_angles(&[pt(0.0, 0.0), pt(6.0, 0.0), pt(6.0, 3.0), pt(0.0, 3.0)]),
+        0
+    );
+    let h = 3f64.sqrt() / 2.0;
+    assert_eq!(acute_angles(&[pt(0.0, 0.0), pt(1.0, 0.0), pt(0.5, h)]), 3);
+}
+
+#[test]
+fn vertex_mismatch_is_the_hausdorff_distance_of_the_vertex_sets() {
+    let a = [pt(0.0, 0.0), pt(1.0, 0.0)];
+    let b = [pt(0.0, 0.5), pt(1.0, 0.0), pt(4.0, 0.0)];
+    // From b: (4, 0) is 3 from (1, 0); from a: every vertex within 0.5.
+    assert_eq!(vertex_mismatch(&a, &b), 3.0);
+    assert_eq!(vertex_mismatch(&b, &a), 3.0);
+    assert_eq!(vertex_mismatch(&a, &a), 0.0);
+    assert!(vertex_mismatch(&a, &[]).is_infinite());
+}
+
 pub(crate) fn size(p: &Polygon) -> f64 {
     let (lo, hi) = p.aabb();
     (hi - lo).norm()
@@ -214,39 +241,14 @@ fn bad_input_is_a_typed_error() {
     assert!(matches!(r, Err(ProbingError::BadKnownSet(_))));
 }
 
-/// One random case of the Algorithm 2 tests: a set Γ of `m` random polygons, one of them placed
-/// at a random pose in a random disk, and a random first probe.
+/// One random case of the Algorithm 2 tests: a set Γ of `m` random polygons (every family),
+/// one of them placed at a random pose in a random disk, and a random first probe.
 fn random_identify_case(
     rng: &mut ChaCha8Rng,
     m: usize,
-) -> (
-    Vec<crate::geometry::ConvexPolygon>,
-    usize,
-    Polygon,
-    Disk,
-    f64,
-) {
-    let set: Vec<crate::geometry::ConvexPolygon> = (0..m)
-        .map(|_| {
-            let n = rng.random_range(3..12);
-            Family::ALL[rng.random_range(0..6)].sample(rng, n)
-        })
-        .collect();
-    let pick = rng.random_range(0..m);
-    let pose = crate::geometry::Pose::new(
-        rng.random_range(-5.0..5.0),
-        rng.random_range(-5.0..5.0),
-        rng.random::<f64>() * std::f64::consts::TAU,
-    );
-    let placed: Polygon = (*set[pick].transformed(&pose)).clone();
-    let disk = Disk::around(&placed, rng.random_range(0.2..1.0));
-    (
-        set,
-        pick,
-        placed,
-        disk,
-        rng.random::<f64>() * std::f64::consts::TAU,
-    )
+) -> (Vec<ConvexPolygon>, usize, Polygon, Disk, f64) {
+    let c = families::identify_case(rng, m, |r| Family::ALL[r.random_range(0..6)]);
+    (c.set, c.pick, (*c.placed).clone(), c.disk, c.start)
 }
 
 /// Algorithm 2 over `trials` random sets: (right within 2n + 2, typed errors, wrong answers,
