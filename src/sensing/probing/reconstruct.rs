@@ -221,6 +221,13 @@ const LINE_END_ZERO: f64 = 3.0;
 const LINE_ERROR: f64 = 5e-8;
 /// ... and at least this many tangency tolerances apart.
 const SEPARATE: f64 = 1000.0;
+/// A condensed disk's tangent confirms edges only if known to this (radians): below the
+/// smallest turn the near-flat family has (2e-4).
+const ANCHOR_TURN: f64 = 1e-4;
+/// Two measured points of a line are distinct when this many nudges apart.
+const PAIR: f64 = 100.0;
+/// How far (× R) past a measured point a tangent point may lie and still be taken for it.
+const SLIDE: f64 = 1e-5;
 
 fn u(a: f64) -> Vector {
     Vector::new(a.cos(), a.sin())
@@ -559,16 +566,18 @@ impl Run<'_> {
     /// Probes the corner x (pushed into R along `nrm`), links the result after `after` and
     /// settles the ring. A zero reading is the corner itself, a confirmed vertex (§II.F).
     fn probe_at(&mut self, x: Point, nrm: Vector, after: usize) -> Result<usize, ProbingError> {
-        self.probe_at_zero(x, nrm, after, self.tol.zero)
+        self.probe_at_zero(x, nrm, after, self.tol.zero, true)
     }
 
-    /// [`Self::probe_at`] with a given threshold for a zero reading.
+    /// [`Self::probe_at`] with a given threshold for a zero reading. A zero reading is a vertex
+    /// only where x is a corner of ∂R (`corner`); elsewhere it is a known point of ∂P.
     fn probe_at_zero(
         &mut self,
         x: Point,
         nrm: Vector,
         after: usize,
         zero: f64,
+        corner: bool,
     ) -> Result<usize, ProbingError> {
         let n = nrm.norm();
         let nrm = if n > 0.0 { nrm / n } else { nrm };
@@ -577,13 +586,21 @@ impl Run<'_> {
         let en = if f <= zero {
             let mut en = Entry::disk(x, 0.0);
             en.zero = 1;
-            en.vertex = true;
+            en.vertex = corner;
             en
         } else {
             Entry::disk(xp, f)
         };
         let id = self.link_after(after, en);
         self.settle(id)?;
+        if self.debug
+            && std::env::var("PROBE_DUMP_FROM")
+                .ok()
+                .and_then(|v| v.parse::<usize>().ok())
+                .is_some_and(|from| self.probes.len() > from)
+        {
+            self.dump(x);
+        }
         if self.figure_at == Some(self.probes.len()) && self.snapshot.is_none() {
             self.snapshot = Some(self.figure());
         }
@@ -851,6 +868,15 @@ impl Run<'_> {
         }
     }
 
+    /// Whether a disk of radius r through a known point fixes its tangent there well enough to
+    /// serve as a supporting line that confirms an edge (the paper's condensed disk, counted
+    /// as two p-disks): the point is within `zero` of the circle, so the disk's contact with P
+    /// may be up to √(2·zero/r) radians round from it, and a line confirmed through a worse
+    /// anchor can swallow a vertex that turns by less (docs/probing.md, Decisions).
+    fn reliable_tangent(&self, r: f64) -> bool {
+        (2.0 * self.tol.zero / r).sqrt() <= ANCHOR_TURN
+    }
+
     /// The condense operation (§II.B) on j and k = next(j), and its point analogues. Returns
     /// the entries to revisit if anything changed.
     fn condense_pair(&mut self, j: usize, k: usize) -> Result<Option<Vec<usize>>, ProbingError> {
@@ -862,8 +888,13 @@ impl Run<'_> {
         let tol = self.tol;
         match (ar == 0.0, br == 0.0) {
             (true, true) => {
-                if (ac - bc).norm() > tol.point {
+                if (ac - bc).norm() > tol.point && !self.misplaced_tangent_point(j, k) {
                     return Ok(None);
+                }
+                // A measured point keeps its place (see `misplaced_tangent_point`).
+                if self.e[k].zero > 0 && self.e[j].zero == 0 {
+                    self.epoch += 1;
+                    self.e[j].c = bc;
                 }
                 // One point of ∂P: j keeps the union of what both knew.
                 let tn = std::mem::take(&mut self.e[k].tn);
@@ -900,7 +931,9 @@ impl Run<'_> {
                 self.add_normal(p, nu);
                 // The disk's tangent at p is a supporting line. Its direction is known only to
                 // within √(2·zero/r); `vertices` refits every edge through its extreme members.
-                self.e[p].tn.push(nu);
+                if self.reliable_tangent(dr) {
+                    self.e[p].tn.push(nu);
+                }
                 self.unlink(d);
                 Ok(Some(vec![p, self.prev(p), self.next(p)]))
             }
@@ -927,17 +960,41 @@ impl Run<'_> {
                 // C_small ⊂ C_big: both touch P where they touch each other (§II.B).
                 let p = bc + (sc - bc) * (br / l);
                 let nu = ang(bc - p);
+                let tn = if self.reliable_tangent(sr) {
+                    vec![nu, nu]
+                } else {
+                    Vec::new()
+                };
                 self.epoch += 1;
                 let en = &mut self.e[small];
                 en.c = p;
                 en.r = 0.0;
-                en.tn = vec![nu, nu];
+                en.tn = tn;
                 en.lines = None;
                 self.add_normal(small, nu);
                 self.unlink(big);
                 Ok(Some(vec![small, self.prev(small), self.next(small)]))
             }
         }
+    }
+
+    /// Whether one of the points j and k = next(j) is a tangent point placed past the other, a
+    /// measured point of ∂P: a disk that touches P at the vertex ending a confirmed edge is
+    /// within the tangency tolerance τ of the edge's line, but its point of tangency with the
+    /// line lies up to √(2τr) past the vertex. Taken as a point of ∂P, it then comes after a
+    /// later zero reading at the vertex itself, out of order. Both are then the vertex.
+    fn misplaced_tangent_point(&self, j: usize, k: usize) -> bool {
+        let (a, b) = (&self.e[j], &self.e[k]);
+        if (a.zero > 0) == (b.zero > 0) || (a.c - b.c).norm() > SLIDE * self.disk.radius {
+            return false;
+        }
+        // The line the tangent point lies on: j's leaving line or k's arriving one.
+        let nu = if a.zero == 0 {
+            a.lines.map(|(_, hi)| hi)
+        } else {
+            b.lines.map(|(lo, _)| lo)
+        };
+        nu.is_some_and(|nu| w(nu).dot(&(b.c - a.c)) < 0.0)
     }
 
     /// Whether the run of entries touching the line of normal ν proves it an edge (§II.F, "a
@@ -948,7 +1005,8 @@ impl Run<'_> {
     /// - a known point of ∂P between two known points: a boundary point inside a segment of a
     ///   convex set has the segment on its supporting line (a zero-disk between two disks
     ///   forces nothing: the disks may touch P off the line);
-    /// - a point where a condensed disk's tangent line is this line.
+    /// - a point where a condensed disk's tangent line is this line;
+    /// - two measured points of ∂P and a third member ([`Self::measured_pair_and_another`]).
     ///
     /// With tolerances the tests are taken at a distance: the members on either side must be
     /// at least `SPREAD` of the run's length (and `SEPARATE` × R) away, so that a vertex hidden
@@ -966,6 +1024,9 @@ impl Run<'_> {
         // LINE_ERROR × R.
         let spread = self.tol.tangent / (LINE_ERROR * self.disk.radius);
         let gap = (spread * span).max(sep);
+        if self.measured_pair_and_another(run, &ts, gap) {
+            return true;
+        }
         run.iter().enumerate().any(|(idx, &m)| {
             let tm = ts[idx];
             let en = &self.e[m];
@@ -983,6 +1044,38 @@ impl Run<'_> {
                 false
             }
         })
+    }
+
+    /// Two measured points of ∂P (zero readings) on the line, at least `PAIR` nudges apart,
+    /// and a third member at least `gap` from both. The segment between the two points lies in
+    /// P, so a disk tangent to the line between them would meet P unless the line supports P;
+    /// and a member beyond them, its contact later (or earlier) along ∂P than both, could only
+    /// be reached by a boundary that crossed the line a third time. Either way the line
+    /// supports P and holds an edge: the paper's "three p-disks", with the two points as
+    /// p-disks of radius 0.
+    ///
+    /// With tolerances this is weaker than it reads: two points a apart fix the line's
+    /// direction only to 2(τ + nudge)/a, and a third member at distance D lets it turn by up to
+    /// τ/D more. Near a vertex the pair is typically 1e-8 apart (the walk's last probes before
+    /// the vertex) and the third member 1e-3 away; a line through the vertex tangent to a disk
+    /// that touches P just past the *next* vertex can then pass for the edge (docs/probing.md,
+    /// Decisions). Requiring the pair to be `gap` apart, as the other rules require of their
+    /// members, makes the regular 900- and 1000-gons creep past their budget again.
+    fn measured_pair_and_another(
+        &self,
+        run: &std::collections::VecDeque<usize>,
+        ts: &[f64],
+        gap: f64,
+    ) -> bool {
+        let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+        for (idx, &m) in run.iter().enumerate() {
+            let en = &self.e[m];
+            if en.is_point() && en.zero > 0 {
+                lo = lo.min(ts[idx]);
+                hi = hi.max(ts[idx]);
+            }
+        }
+        hi - lo >= PAIR * self.tol.nudge && ts.iter().any(|&t| t <= lo - gap || t >= hi + gap)
     }
 
     /// Whether entry i touches the line un·x = h (a disk tangent to it, a point on it), with
@@ -1304,7 +1397,8 @@ impl Run<'_> {
             let j = cur;
             let k = self.next(j);
             let c = self.corner(j)?;
-            let (x, nrm, after, zero) = match c {
+            // (point, push, link after, zero threshold, whether the point is a corner of ∂R)
+            let (x, nrm, after, zero, at_corner) = match c {
                 Corner::Meet {
                     x,
                     on_i,
@@ -1340,16 +1434,16 @@ impl Run<'_> {
                     // determined and probing it again would tell nothing.
                     let ck = self.corner(k)?;
                     let chk = self.chain(k)?;
-                    let (x, n) = match ck {
+                    let (x, n, q) = match ck {
                         Corner::Meet {
                             x,
                             on_i: Piece::Arc(phi),
                             nk,
                             ..
-                        } => (x, u(phi) + u(nk)),
-                        _ => (chk.b, u(chk.nout)),
+                        } => (x, u(phi) + u(nk), true),
+                        _ => (chk.b, u(chk.nout), false),
                     };
-                    (x, n, k, self.tol.zero)
+                    (x, n, k, self.tol.zero, q)
                 }
                 Corner::Meet { x, .. }
                     if (x - self.e[j].c).norm() <= self.tol.point
@@ -1357,11 +1451,24 @@ impl Run<'_> {
                 {
                     // The corner is a known point: probing it tells nothing. Probe ∂S(k)
                     // halfway between j and k instead, on k's arriving line: a disk there
-                    // touches ∂P between the two, away from both.
-                    let ch = self.chain(k)?;
-                    let s = -0.5 * (ch.a - self.e[j].c).norm();
-                    let (x, n) = ch.at(s);
-                    (x, u(n), j, self.tol.zero)
+                    // touches ∂P between the two, away from both. A point k with no supporting
+                    // line arrives on the chord from j, which may cross P: then take j's leaving
+                    // line, a supporting line, if j has one.
+                    let half = 0.5 * (self.e[k].c - self.e[j].c).norm();
+                    match (
+                        self.e[k].is_point() && self.e[k].lines.is_none(),
+                        self.e[j].lines,
+                    ) {
+                        (true, Some((_, hi))) => {
+                            (self.e[j].c + half * w(hi), u(hi), j, self.tol.zero, false)
+                        }
+                        _ => {
+                            let ch = self.chain(k)?;
+                            let s = -0.5 * (ch.a - self.e[j].c).norm();
+                            let (x, n) = ch.at(s);
+                            (x, u(n), j, self.tol.zero, false)
+                        }
+                    }
                 }
                 Corner::Meet {
                     on_i: Piece::In | Piece::Out,
@@ -1375,14 +1482,15 @@ impl Run<'_> {
                     // region. A reading within a few nudges there is the vertex ending the
                     // edge (the corner is on ∂P and the edge cannot run past it).
                     let (x, n) = self.corner_probe(&c);
-                    (x, n, j, LINE_END_ZERO * self.tol.zero)
+                    (x, n, j, LINE_END_ZERO * self.tol.zero, true)
                 }
                 _ => {
                     let (x, n) = self.corner_probe(&c);
-                    (x, n, j, self.tol.zero)
+                    (x, n, j, self.tol.zero, true)
                 }
             };
-            let (mut x, mut nrm, mut after, mut zero) = (x, nrm, after, zero);
+            let (mut x, mut nrm, mut after, mut zero, mut at_corner) =
+                (x, nrm, after, zero, at_corner);
             if last.is_some_and(|l| (l - x).norm() <= self.tol.point) {
                 // The same point again would read the same: take the next corner along ∂R
                 // that is somewhere else (still a point of Q).
@@ -1397,7 +1505,7 @@ impl Run<'_> {
                         if let Ok(c) = self.corner(i) {
                             let (y, n) = self.corner_probe(&c);
                             if (y - x).norm() > self.tol.point {
-                                (x, nrm, after, zero) = (y, n, i, self.tol.zero);
+                                (x, nrm, after, zero, at_corner) = (y, n, i, self.tol.zero, true);
                                 found = true;
                                 break;
                             }
@@ -1419,7 +1527,7 @@ impl Run<'_> {
                 stalls = 0;
             }
             last = Some(x);
-            self.probe_at_zero(x, nrm, after, zero)?;
+            self.probe_at_zero(x, nrm, after, zero, at_corner)?;
         }
         Err(ProbingError::BudgetExceeded {
             budget: self.budget,
@@ -1548,6 +1656,43 @@ impl Run<'_> {
             }
         }
         Ok(())
+    }
+
+    /// Prints the entries of the ring within 5 % of R of `near`, each with its corner
+    /// (`PROBE_DEBUG` with `PROBE_DUMP_FROM`; every entry with `PROBE_DUMP_ALL`).
+    fn dump(&self, near: Point) {
+        let Some(start) = self.e.iter().position(|e| e.alive) else {
+            return;
+        };
+        let mut i = start;
+        for _ in 0..self.len {
+            let en = &self.e[i];
+            if std::env::var_os("PROBE_DUMP_ALL").is_none()
+                && (en.c - near).norm() > en.r + 0.05 * self.disk.radius
+            {
+                i = self.next(i);
+                continue;
+            }
+            let corner = if en.joined.is_none() {
+                match self.corner(i) {
+                    Ok(c) => format!("{c:?}"),
+                    Err(e) => format!("{e}"),
+                }
+            } else {
+                String::new()
+            };
+            eprintln!(
+                "   ring #{i} c=({:.12},{:.12}) r={:e} lines={:?} v={} tn={} joined={} {corner}",
+                en.c.x,
+                en.c.y,
+                en.r,
+                en.lines,
+                en.vertex,
+                en.tn.len(),
+                en.joined.is_some()
+            );
+            i = self.next(i);
+        }
     }
 
     fn figure(&self) -> FigureState {

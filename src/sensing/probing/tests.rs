@@ -126,12 +126,14 @@ fn random_case(rng: &mut ChaCha8Rng, t: usize) -> (Family, Polygon, Disk, f64) {
 /// ones): every run matches the true polygon to 1e-7 of its size, stays within 3.5n + k + 2
 /// probes and never probes inside. Prints the failures by family and kind.
 ///
-/// Known failing (docs/probing.md, "Status"): about one run in twenty fails, most of them in the
-/// near-flat and short-edge families. Run with
-/// `cargo test --release --lib sensing::probing -- --ignored ten_thousand --nocapture`
-/// (`PROBE_TRIALS=n` for fewer, `PROBE_TRIAL=i PROBE_DEBUG=1` to trace one).
+/// Known failing (docs/probing.md, "Status"): about one run in thirty fails, most of them in the
+/// near-flat family. Run with
+/// `cargo test --release --lib sensing::probing::tests::ten_thousand_random_polygons -- --ignored --exact --nocapture`
+/// (`PROBE_TRIALS=n` for fewer, `PROBE_ALL=1` to list every failure, `PROBE_TRIAL=i
+/// PROBE_DEBUG=1` to trace one, and `PROBE_DUMP_FROM=k` to print the ring near each probe
+/// after the k-th, `PROBE_DUMP_ALL=1` the whole ring).
 #[test]
-#[ignore = "Algorithm 1 fails on about 5% of random polygons (see docs/probing.md, Status)"]
+#[ignore = "Algorithm 1 fails on about 3.6% of random polygons (see docs/probing.md, Status)"]
 fn ten_thousand_random_polygons() {
     let trials: usize = std::env::var("PROBE_TRIALS")
         .ok()
@@ -157,7 +159,12 @@ fn ten_thousand_random_polygons() {
         "failures by family (of {} each): {by_family:?}",
         trials / Family::ALL.len()
     );
-    for f in fails.iter().take(20) {
+    let shown = if std::env::var_os("PROBE_ALL").is_some() {
+        fails.len()
+    } else {
+        20
+    };
+    for f in fails.iter().take(shown) {
         eprintln!("{f}");
     }
     let mut kinds: std::collections::BTreeMap<String, usize> = Default::default();
@@ -490,4 +497,24 @@ fn noisy_identification_ends_with_an_answer_or_a_typed_error() {
         q(0.9),
         q(1.0)
     );
+}
+
+/// The benchmark's polygons (benches/probing.rs): regular 10-, 100-, 500- and 1000-gons in a
+/// disk of radius 1.6 about (0.05, −0.02) are reconstructed to 1e-7 of their size, within
+/// 3.5n + k + 2 probes, none inside. (The regular 900-gon is not: one vertex comes back
+/// 1.6e-6 off, see docs/probing.md, Status.)
+#[test]
+fn regular_polygons_up_to_a_thousand_vertices() {
+    for n in [10usize, 100, 500, 1000] {
+        let pts = (0..n)
+            .map(|i| {
+                let a = std::f64::consts::TAU * (i as f64 + 0.3) / n as f64;
+                pt(a.cos(), a.sin())
+            })
+            .collect();
+        let poly = Polygon::new(pts).unwrap();
+        let disk = Disk::new(pt(0.05, -0.02), 1.6).unwrap();
+        let r = check_one(&poly, disk, 0.0).unwrap_or_else(|e| panic!("{n}-gon: {e}"));
+        assert_eq!(r.vertices.len(), n);
+    }
 }
