@@ -224,6 +224,9 @@ const SEPARATE: f64 = 1000.0;
 /// A condensed disk's tangent confirms edges only if known to this (radians): below the
 /// smallest turn the near-flat family has (2e-4).
 const ANCHOR_TURN: f64 = 1e-4;
+/// A point's p-disk stands in for it in the final fit when tangent to the chord within this
+/// many zero tolerances.
+const SRC_FIT: f64 = 4.0;
 /// Two measured points of a line are distinct when this many nudges apart.
 const PAIR: f64 = 100.0;
 /// How far (× R) past a measured point a tangent point may lie and still be taken for it.
@@ -266,6 +269,11 @@ struct Entry {
     tn: Vec<f64>,
     /// Confirmed vertex.
     vertex: bool,
+    /// For a point: the p-disk (centre, radius) that put it there, when there was one: the
+    /// probe that read 0 at it (pushed off ∂P by the nudge, radius its reading), or the disk
+    /// whose contact it is. The disk's distance to an edge through the point is exact where
+    /// the point's own position is known only to the nudge; `vertices` fits edges to them.
+    src: Option<(Point, f64)>,
     /// The link to the next entry lies on a confirmed edge: its line u(n)·x = h.
     joined: Option<(f64, f64)>,
     prev: usize,
@@ -282,6 +290,7 @@ impl Entry {
             zero: 0,
             tn: Vec::new(),
             vertex: false,
+            src: None,
             joined: None,
             prev: NIL,
             next: NIL,
@@ -587,6 +596,7 @@ impl Run<'_> {
             let mut en = Entry::disk(x, 0.0);
             en.zero = 1;
             en.vertex = corner;
+            en.src = Some((xp, f));
             en
         } else {
             Entry::disk(xp, f)
@@ -862,6 +872,7 @@ impl Run<'_> {
         self.epoch += 1;
         let en = &mut self.e[i];
         if en.r > 0.0 {
+            en.src = Some((en.c, en.r));
             en.c -= en.r * u(nu);
             en.r = 0.0;
             en.tn.push(nu);
@@ -895,6 +906,9 @@ impl Run<'_> {
                 if self.e[k].zero > 0 && self.e[j].zero == 0 {
                     self.epoch += 1;
                     self.e[j].c = bc;
+                    self.e[j].src = self.e[k].src;
+                } else if self.e[j].src.is_none() {
+                    self.e[j].src = self.e[k].src;
                 }
                 // One point of ∂P: j keeps the union of what both knew.
                 let tn = std::mem::take(&mut self.e[k].tn);
@@ -967,6 +981,7 @@ impl Run<'_> {
                 };
                 self.epoch += 1;
                 let en = &mut self.e[small];
+                en.src = Some((en.c, en.r));
                 en.c = p;
                 en.r = 0.0;
                 en.tn = tn;
@@ -1581,13 +1596,43 @@ impl Run<'_> {
         // members if they are far enough apart to fix its direction, else the stored fit.
         let fit = |a: usize, b: usize| -> (f64, f64) {
             let (p, q) = (self.e[ring[a]].c, self.e[ring[b]].c);
-            let d = q - p;
-            if d.norm() >= CHORD_MIN * self.disk.radius {
-                let nu = ang(d) - PI / 2.0;
-                (nu, u(nu).dot(&p.coords))
-            } else {
-                line_of((b + m - 1) % m)
+            if (q - p).norm() < CHORD_MIN * self.disk.radius {
+                return line_of((b + m - 1) % m);
             }
+            let nu = ang(q - p) - PI / 2.0;
+            let h = u(nu).dot(&p.coords);
+            // Better than the chord of the two vertices, whose places are known to the nudge:
+            // the common tangent of the p-disks behind the first and last members between
+            // them (`Entry::src`) whose disks are tangent to the chord to within what the
+            // points' own places are known to, and are not vertices (a disk behind a vertex
+            // may touch the next edge; a zero reading at a vertex is its distance to the
+            // vertex, not to the line).
+            let exact = |k: usize| -> Option<(Point, f64)> {
+                let en = &self.e[ring[k % m]];
+                match en.src {
+                    Some((c, r))
+                        if !en.vertex
+                            && (u(nu).dot(&c.coords) - r - h).abs() <= SRC_FIT * self.tol.zero =>
+                    {
+                        Some((c, r))
+                    }
+                    _ => None,
+                }
+            };
+            let len = (b + m - a) % m;
+            let first = (1..len).find_map(|o| exact(a + o).map(|d| (o, d)));
+            let last = (1..len).rev().find_map(|o| exact(a + o).map(|d| (o, d)));
+            if let (Some((o1, (pa, ra))), Some((o2, (pb, rb)))) = (first, last) {
+                let d = pb - pa;
+                let l = d.norm();
+                if o2 > o1 && l >= CHORD_MIN * self.disk.radius && ((rb - ra) / l).abs() < 1.0 {
+                    let nt = ang(d) - ((rb - ra) / l).acos();
+                    if turn(nt, nu).abs() <= REFIT {
+                        return (nt, u(nt).dot(&pa.coords) - ra);
+                    }
+                }
+            }
+            (nu, h)
         };
         loop {
             let nb = breaks.len();
