@@ -4,7 +4,7 @@
 use super::{CliError, Globals, Outcome, PartArgs, PoseArg};
 use crate::geometry::{ConvexPolygon, Point, Polygon, Pose};
 use crate::sensing::probing::{
-    identify, reconstruct, Disk, NoisyOracle, PolygonOracle, ProbeOptions, ProbeRecord,
+    identify, reconstruct_traced, Disk, NoisyOracle, PolygonOracle, ProbeOptions, ProbeRecord,
     ProbingError, Strategy, Tolerances,
 };
 use clap::Args;
@@ -83,6 +83,8 @@ pub struct SenseProbeArgs {
     #[arg(long, value_enum, default_value_t = StrategyArg::Paper)]
     strategy: StrategyArg,
     /// Write a figure like the paper's Fig. 1 (disks, ∂R, Q, the confirmed polygon) to FILE.
+    /// When the run stops without an answer, the figure shows the run where it stopped (a
+    /// probe that landed inside the part as a red cross), and the exit code is 1.
     #[arg(long, value_name = "FILE")]
     svg: Option<std::path::PathBuf>,
     /// Draw the figure as it stood after N probes (the run still goes to the end). Default: at
@@ -182,7 +184,7 @@ pub fn run(a: &SenseProbeArgs, g: &Globals) -> Result<Outcome, CliError> {
     });
     let mut text = String::new();
     let mut code = 0u8;
-    match reconstruct(&mut oracle, disk, &opts) {
+    match reconstruct_traced(&mut oracle, disk, &opts) {
         Ok(r) => {
             doc["probes"] = probes_json(&r.probes);
             doc["count"] = json!(r.count());
@@ -210,15 +212,31 @@ pub fn run(a: &SenseProbeArgs, g: &Globals) -> Result<Outcome, CliError> {
                 }
             }
         }
-        Err(e) if undecided(&e) => {
-            doc["probes"] = json!([]);
+        Err(f) if undecided(&f.error) => {
+            doc["probes"] = probes_json(&f.probes);
+            doc["count"] = json!(f.probes.len());
             doc["bound"] = Value::Null;
             doc["vertices"] = json!([]);
-            doc["error"] = json!(e.to_string());
-            text += &format!("could not determine the part: {e}\n");
+            doc["error"] = json!(f.error.to_string());
+            text += &format!(
+                "could not determine the part after {} probes: {}\n",
+                f.probes.len(),
+                f.error
+            );
             code = 1;
+            if let Some(path) = &a.svg {
+                let svg = crate::render::probing::failed_reconstruction_svg(&f, Some(&placed));
+                std::fs::write(path, svg)
+                    .map_err(|e| CliError::Input(format!("--svg {}: {e}", path.display())))?;
+                if !g.quiet {
+                    text += &format!(
+                        "figure of the run where it stopped written to {}\n",
+                        path.display()
+                    );
+                }
+            }
         }
-        Err(e) => return Err(CliError::Input(e.to_string())),
+        Err(f) => return Err(CliError::Input(f.error.to_string())),
     }
     // Identification.
     let mut known: Vec<(String, ConvexPolygon)> = Vec::new();

@@ -327,6 +327,44 @@ fn render_draws_a_log_with_its_cone_rays_and_candidates() {
 /// `sense probe --figure-at N --svg` draws the run as it stood after N probes: the title says
 /// so, ∂R is drawn (orange polylines), and only the first N p-disks are; the run itself, and
 /// its JSON, are those of the run without the flag.
+/// A run that stops without an answer (here: a budget of 6 probes) still names every probe it
+/// took, exits with 1, and draws the run where it stopped.
+#[test]
+fn sense_probe_draws_a_failed_run_where_it_stopped() {
+    let dir = scratch("failed_figure");
+    let svg = dir.join("stopped.svg");
+    let out = tabletop(&[
+        "sense",
+        "probe",
+        "--part",
+        "worlds/parts.toml#random_convex_b",
+        "--max-probes",
+        "6",
+        "--json",
+        "--svg",
+        svg.to_str().unwrap(),
+    ]);
+    assert_eq!(
+        out.status.code(),
+        Some(1),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let doc = json_of(&out);
+    assert_eq!(doc["probes"].as_array().map(Vec::len), Some(6));
+    assert_eq!(doc["count"], 6);
+    assert!(doc["error"].as_str().unwrap().contains("budget of 6"));
+    assert_eq!(doc["vertices"].as_array().map(Vec::len), Some(0));
+    let figure = std::fs::read_to_string(&svg).unwrap();
+    assert!(figure.contains("proximity probing stopped: no answer within the budget of 6"));
+    assert!(figure.contains("#4a7fb5"), "the p-disks are drawn");
+    assert!(figure.contains("#e67e22"), "∂R is drawn");
+    assert!(
+        !figure.contains("#c0392b"),
+        "no polygon, and no probe read inside"
+    );
+}
+
 #[test]
 fn sense_probe_draws_the_figure_under_way() {
     let dir = scratch("figure_at");

@@ -23,7 +23,10 @@ pub use identify::{identify, Identification};
 pub use options::{ProbeOptions, Strategy, Tolerances};
 pub use oracle::{NoisyOracle, PolygonOracle, ProbeOracle, ProbeRecord, RecordingOracle};
 pub(crate) use reconstruct::vertex_mismatch;
-pub use reconstruct::{acute_angles, probe_bound, reconstruct, FigureState, Reconstruction};
+pub use reconstruct::{
+    acute_angles, probe_bound, reconstruct, reconstruct_traced, Failure, FigureState,
+    Reconstruction,
+};
 
 #[cfg(test)]
 mod tests;

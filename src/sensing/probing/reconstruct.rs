@@ -161,15 +161,57 @@ pub fn reconstruct(
     disk: Disk,
     opts: &ProbeOptions,
 ) -> Result<Reconstruction, ProbingError> {
-    let disk = Disk::new(disk.center, disk.radius)?;
+    reconstruct_traced(oracle, disk, opts).map_err(|f| f.error)
+}
+
+/// Why [`reconstruct_traced`] stopped without an answer, and where it was then.
+#[derive(Clone, Debug)]
+pub struct Failure {
+    /// What went wrong.
+    pub error: ProbingError,
+    /// Every probe taken, in order (the last one may be the probe that read −1).
+    pub probes: Vec<ProbeRecord>,
+    /// The cp-disks, ∂R and query points when the run stopped, for a figure; `None` when it
+    /// stopped before its first probe (a bad disk or option).
+    pub figure: Option<FigureState>,
+}
+
+/// [`reconstruct`], keeping on failure the probes taken and the state of the run when it
+/// stopped, so that a failed run can be drawn and traced (`tabletop sense probe --svg`).
+///
+/// ```
+/// use tabletop::geometry::{pt, Polygon};
+/// use tabletop::sensing::probing::{reconstruct_traced, Disk, PolygonOracle, ProbeOptions};
+/// let tri = Polygon::new(vec![pt(0.0, 0.0), pt(2.0, 0.0), pt(0.5, 1.5)]).unwrap();
+/// let opts = ProbeOptions { max_probes: 5, ..Default::default() };
+/// let f = reconstruct_traced(&mut PolygonOracle::new(tri), Disk::new(pt(0.8, 0.5), 3.0).unwrap(), &opts)
+///     .unwrap_err();
+/// assert_eq!(f.probes.len(), 5);
+/// assert!(f.figure.is_some_and(|fig| fig.after_probes == 5 && !fig.open_disks.is_empty()));
+/// ```
+pub fn reconstruct_traced(
+    oracle: &mut dyn ProbeOracle,
+    disk: Disk,
+    opts: &ProbeOptions,
+) -> Result<Reconstruction, Box<Failure>> {
+    let early = |error: ProbingError| {
+        Box::new(Failure {
+            error,
+            probes: Vec::new(),
+            figure: None,
+        })
+    };
+    let disk = Disk::new(disk.center, disk.radius).map_err(early)?;
     if opts.max_probes < 2 {
-        return Err(ProbingError::BadOption(format!(
+        return Err(early(ProbingError::BadOption(format!(
             "max_probes = {}: at least 2 are needed",
             opts.max_probes
-        )));
+        ))));
     }
     if !opts.start_angle.is_finite() {
-        return Err(ProbingError::BadOption("start_angle is not finite".into()));
+        return Err(early(ProbingError::BadOption(
+            "start_angle is not finite".into(),
+        )));
     }
     let mut run = Run {
         oracle,
@@ -189,10 +231,23 @@ pub fn reconstruct(
         epoch: 0,
         chains: std::cell::RefCell::new(Vec::new()),
     };
-    let vertices = run.go(opts.start_angle)?;
-    if opts.verify {
-        run.check_against_readings(&vertices)?;
-    }
+    let outcome = run.go(opts.start_angle).and_then(|v| {
+        if opts.verify {
+            run.check_against_readings(&v).map(|()| v)
+        } else {
+            Ok(v)
+        }
+    });
+    let vertices = match outcome {
+        Ok(v) => v,
+        Err(error) => {
+            return Err(Box::new(Failure {
+                error,
+                figure: Some(run.figure()),
+                probes: std::mem::take(&mut run.probes),
+            }))
+        }
+    };
     let acute = acute_angles(&vertices);
     Ok(Reconstruction {
         bound: probe_bound(vertices.len(), acute),
