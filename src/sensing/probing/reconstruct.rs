@@ -389,6 +389,19 @@ impl Chain {
         }
     }
 
+    /// The direction of travel at arc length s, x being the chain's point there: the lines'
+    /// directions, or on the arc the tangent (c − x)/r turned a quarter, without trigonometry.
+    fn dir_at(&self, s: f64, x: Point) -> Vector {
+        if s <= 0.0 {
+            self.din
+        } else if s <= self.arclen && self.r > 0.0 {
+            let v = (self.c - x) / self.r;
+            Vector::new(-v.y, v.x)
+        } else {
+            self.dout
+        }
+    }
+
     fn piece(&self, s: f64) -> Piece {
         if s < 0.0 || (s == 0.0 && self.arclen == 0.0) {
             Piece::In
@@ -783,14 +796,17 @@ impl Run<'_> {
             ch.cross_line(o, d, &mut hits);
             for &(s, t) in &hits {
                 let ok = ck.full || if arriving { t <= eps } else { t >= -eps };
-                let (_, ni) = ch.at(s);
-                if ok && cross(&d, &w(ni)) < -1e-12 {
+                if !ok {
+                    continue;
+                }
+                let x = ch.at(s).0;
+                if cross(&d, &ch.dir_at(s, x)) < -1e-12 {
                     let (p, sk) = if arriving {
                         (Piece::In, t.min(0.0))
                     } else {
                         (Piece::Out, ck.arclen + t.max(0.0))
                     };
-                    take(s, ch.at(s).0, p, sk);
+                    take(s, x, p, sk);
                 }
             }
             if ck.full {
@@ -801,8 +817,7 @@ impl Run<'_> {
             let mut ch_hits = Vec::new();
             ch.cross_circle(ck.c, ck.r, &mut ch_hits);
             for &(s, x) in &ch_hits {
-                let (_, ni) = ch.at(s);
-                if w(ni).dot(&(x - ck.c)) < 0.0 {
+                if ch.dir_at(s, x).dot(&(x - ck.c)) < 0.0 {
                     let phi = ang(ck.c - x);
                     let sa = ((ck.nin - phi).rem_euclid(TAU) * ck.r).min(ck.arclen);
                     take(s, x, Piece::Arc(phi), sa);
@@ -819,8 +834,7 @@ impl Run<'_> {
         let eps = 1e-9 * self.disk.radius;
         hits.into_iter()
             .filter(|&(s, x)| {
-                let (_, n) = ch.at(s);
-                let radial = w(n).dot(&(x - self.disk.center));
+                let radial = ch.dir_at(s, x).dot(&(x - self.disk.center));
                 s >= smin - eps && if out { radial > 0.0 } else { radial < 0.0 }
             })
             .min_by(|a, b| a.0.total_cmp(&b.0))
