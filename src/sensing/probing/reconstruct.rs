@@ -226,6 +226,9 @@ pub fn reconstruct_traced(
         phase1: 0,
         baseline: opts.strategy == Strategy::QueryOnly,
         debug: std::env::var_os("PROBE_DEBUG").is_some(),
+        dump_from: std::env::var("PROBE_DUMP_FROM")
+            .ok()
+            .and_then(|v| v.parse().ok()),
         figure_at: opts.figure_at,
         snapshot: None,
         epoch: 0,
@@ -286,6 +289,12 @@ const SRC_FIT: f64 = 4.0;
 const PAIR: f64 = 100.0;
 /// How far (× R) past a measured point a tangent point may lie and still be taken for it.
 const SLIDE: f64 = 1e-5;
+
+/// The normal (radians) of the common tangent of two disks, the second d from the first and
+/// dr larger, with both disks on its outer side: d's angle turned back by acos(dr/|d|).
+fn tangent_normal(d: Vector, dr: f64) -> f64 {
+    ang(d) - (dr / d.norm()).clamp(-1.0, 1.0).acos()
+}
 
 fn u(a: f64) -> Vector {
     Vector::new(a.cos(), a.sin())
@@ -554,6 +563,8 @@ struct Run<'o> {
     /// [`Strategy::QueryOnly`]: Phase 1's choice until every edge is confirmed.
     baseline: bool,
     debug: bool,
+    /// `PROBE_DUMP_FROM`: with `debug`, print the ring after each probe past this many.
+    dump_from: Option<usize>,
     /// [`ProbeOptions::figure_at`], and the figure taken then.
     figure_at: Option<usize>,
     snapshot: Option<FigureState>,
@@ -671,12 +682,7 @@ impl Run<'_> {
         };
         let id = self.link_after(after, en);
         self.settle(id)?;
-        if self.debug
-            && std::env::var("PROBE_DUMP_FROM")
-                .ok()
-                .and_then(|v| v.parse::<usize>().ok())
-                .is_some_and(|from| self.probes.len() > from)
-        {
+        if self.debug && self.dump_from.is_some_and(|from| self.probes.len() > from) {
             self.dump(x);
         }
         if self.figure_at == Some(self.probes.len()) && self.snapshot.is_none() {
@@ -719,11 +725,10 @@ impl Run<'_> {
         if l <= 1e-15 * self.disk.radius {
             return Err(self.bad("two probe disks share a centre"));
         }
-        let s = (b.r - a.r) / l;
-        if s.abs() > 1.0 + 1e-9 {
+        if ((b.r - a.r) / l).abs() > 1.0 + 1e-9 {
             return Err(self.bad("a probe disk holds another without touching it"));
         }
-        Ok(ang(d) - s.clamp(-1.0, 1.0).acos())
+        Ok(tangent_normal(d, b.r - a.r))
     }
 
     /// chain(i), from the cache while no entry has changed since it was computed.
@@ -1634,8 +1639,9 @@ impl Run<'_> {
 
     /// The confirmed vertices, counterclockwise, once every link of X lies on a confirmed line.
     ///
-    /// Each edge's line is refitted through its two extreme members (the first and last known
-    /// points on it), where it is best determined; consecutive edges whose refitted lines turn
+    /// Each edge's line is refitted: the common tangent of the p-disks behind its first and last
+    /// members that are not vertices, where those fit the chord of its two vertices, else that
+    /// chord; consecutive edges whose refitted lines turn
     /// by less than `MERGE_TURN` are one edge (the same edge confirmed twice, its fits differing
     /// by rounding); a vertex is the intersection of the lines of its two edges.
     fn vertices(&self) -> Result<Vec<Point>, ProbingError> {
@@ -1661,15 +1667,16 @@ impl Run<'_> {
                 turn(n1, n2).abs() > SAME_NORMAL
             })
             .collect();
-        // The line of the run from break a to break b (ring positions): the chord of its extreme
-        // members if they are far enough apart to fix its direction, else the stored fit.
+        // The line of the run from break a to break b (ring positions), from the chord of its
+        // two vertices (the stored fit if they are too close to fix its direction).
         let fit = |a: usize, b: usize| -> (f64, f64) {
             let (p, q) = (self.e[ring[a]].c, self.e[ring[b]].c);
             if (q - p).norm() < CHORD_MIN * self.disk.radius {
                 return line_of((b + m - 1) % m);
             }
             let nu = ang(q - p) - PI / 2.0;
-            let h = u(nu).dot(&p.coords);
+            let un = u(nu);
+            let h = un.dot(&p.coords);
             // Better than the chord of the two vertices, whose places are known to the nudge:
             // the common tangent of the p-disks behind the first and last members between
             // them (`Entry::src`) whose disks are tangent to the chord to within what the
@@ -1681,7 +1688,7 @@ impl Run<'_> {
                 match en.src {
                     Some((c, r))
                         if !en.vertex
-                            && (u(nu).dot(&c.coords) - r - h).abs() <= SRC_FIT * self.tol.zero =>
+                            && (un.dot(&c.coords) - r - h).abs() <= SRC_FIT * self.tol.zero =>
                     {
                         Some((c, r))
                     }
@@ -1695,7 +1702,7 @@ impl Run<'_> {
                 let d = pb - pa;
                 let l = d.norm();
                 if o2 > o1 && l >= CHORD_MIN * self.disk.radius && ((rb - ra) / l).abs() < 1.0 {
-                    let nt = ang(d) - ((rb - ra) / l).acos();
+                    let nt = tangent_normal(d, rb - ra);
                     if turn(nt, nu).abs() <= REFIT {
                         return (nt, u(nt).dot(&pa.coords) - ra);
                     }
@@ -1778,12 +1785,11 @@ impl Run<'_> {
         let Some(start) = self.e.iter().position(|e| e.alive) else {
             return;
         };
+        let all = std::env::var_os("PROBE_DUMP_ALL").is_some();
         let mut i = start;
         for _ in 0..self.len {
             let en = &self.e[i];
-            if std::env::var_os("PROBE_DUMP_ALL").is_none()
-                && (en.c - near).norm() > en.r + 0.05 * self.disk.radius
-            {
+            if !all && (en.c - near).norm() > en.r + 0.05 * self.disk.radius {
                 i = self.next(i);
                 continue;
             }
