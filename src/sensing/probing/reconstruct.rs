@@ -231,8 +231,14 @@ pub fn reconstruct_traced(
             .and_then(|v| v.parse().ok()),
         figure_at: opts.figure_at,
         snapshot: None,
-        epoch: 0,
         chains: std::cell::RefCell::new(Vec::new()),
+        corners: std::cell::RefCell::new(Vec::new()),
+        trig: TrigMemo::new(),
+        run_buf: std::collections::VecDeque::new(),
+        ts_buf: std::cell::RefCell::new(Vec::new()),
+        tangents: (0..1024)
+            .map(|_| std::cell::Cell::new((NIL, NIL, [0; 6], 0.0)))
+            .collect(),
     };
     let outcome = run.go(opts.start_angle).and_then(|v| {
         if opts.verify {
@@ -263,6 +269,10 @@ pub fn reconstruct_traced(
 }
 
 const NIL: usize = usize::MAX;
+/// Where a chain meets a line or a circle: at most two points on each of its three pieces.
+type Hits<T> = arrayvec::ArrayVec<T, 6>;
+/// Entries to revisit after a change.
+type Revisit = arrayvec::ArrayVec<usize, 3>;
 /// Two normals closer than this (radians) are one supporting line.
 const SAME_NORMAL: f64 = 1e-7;
 /// A tangent normal of a condensed disk matches a line's normal within this (radians).
@@ -298,10 +308,6 @@ fn tangent_normal(d: Vector, dr: f64) -> f64 {
 
 fn u(a: f64) -> Vector {
     Vector::new(a.cos(), a.sin())
-}
-
-fn w(a: f64) -> Vector {
-    Vector::new(-a.sin(), a.cos())
 }
 
 fn ang(v: Vector) -> f64 {
@@ -367,6 +373,58 @@ impl Entry {
     }
 }
 
+/// A direct-mapped memo of the unit vectors u(ν) the run asks for again and again (the normals
+/// of supporting and confirmed lines), keyed by the angle's bits: a hit returns exactly what
+/// `cos` and `sin` return.
+struct TrigMemo(Box<[std::cell::Cell<(u64, f64, f64)>]>);
+
+impl TrigMemo {
+    const SIZE: usize = 512;
+
+    fn new() -> TrigMemo {
+        // Every slot starts as the true entry for the angle 0.
+        TrigMemo(
+            (0..Self::SIZE)
+                .map(|_| std::cell::Cell::new((0, 1.0, 0.0)))
+                .collect(),
+        )
+    }
+
+    fn u(&self, a: f64) -> Vector {
+        let bits = a.to_bits();
+        let slot = &self.0[(bits.wrapping_mul(0x9E37_79B9_7F4A_7C15) >> 55) as usize];
+        let (b, c, s) = slot.get();
+        if b == bits {
+            return Vector::new(c, s);
+        }
+        let v = u(a);
+        slot.set((bits, v.x, v.y));
+        v
+    }
+
+    fn w(&self, a: f64) -> Vector {
+        let v = self.u(a);
+        Vector::new(-v.y, v.x)
+    }
+}
+
+/// The inputs of chain(i), bit for bit ([`Run::chain_key`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+struct ChainKey([u64; 10]);
+
+/// A common-tangent normal as last computed: the pair (j, k), the bits of their centres and
+/// radii, and the normal.
+type TangentMemo = (usize, usize, [u64; 6], f64);
+
+/// A corner as last computed, with what it was computed from.
+#[derive(Clone, Copy, Debug)]
+struct CornerMemo {
+    ci: Chain,
+    ck: Chain,
+    smin: u64,
+    corner: Corner,
+}
+
 /// chain(i): the piece of ∂S(i) that can be on ∂R, by arc length s.
 #[derive(Clone, Copy, Debug)]
 struct Chain {
@@ -387,6 +445,18 @@ struct Chain {
 }
 
 impl Chain {
+    /// Bit-for-bit equality (a cached result holds only for the very same inputs).
+    fn same(&self, o: &Chain) -> bool {
+        let f = |c: &Chain| {
+            [
+                c.c.x, c.c.y, c.r, c.nin, c.nout, c.a.x, c.a.y, c.b.x, c.b.y, c.din.x, c.din.y,
+                c.dout.x, c.dout.y, c.arclen,
+            ]
+            .map(f64::to_bits)
+        };
+        f(self) == f(o) && self.full == o.full
+    }
+
     fn at(&self, s: f64) -> (Point, f64) {
         if s <= 0.0 {
             (self.a + s * self.din, self.nin)
@@ -422,7 +492,7 @@ impl Chain {
     }
 
     /// Every point where the chain meets the line o + t·d, as (s, t).
-    fn cross_line(&self, o: Point, d: Vector, out: &mut Vec<(f64, f64)>) {
+    fn cross_line(&self, o: Point, d: Vector, out: &mut Hits<(f64, f64)>) {
         let line = |p0: Point, dir: Vector| -> Option<(f64, f64)> {
             let den = cross(&dir, &d);
             if den.abs() < 1e-14 {
@@ -459,7 +529,7 @@ impl Chain {
     }
 
     /// Every point where the chain meets the circle (o, rho), as (s, point).
-    fn cross_circle(&self, o: Point, rho: f64, out: &mut Vec<(f64, Point)>) {
+    fn cross_circle(&self, o: Point, rho: f64, out: &mut Hits<(f64, Point)>) {
         let mut line = |p0: Point, dir: Vector, lo: f64, hi: f64, base: f64| {
             let m = p0 - o;
             let bq = m.dot(&dir);
@@ -500,17 +570,17 @@ impl Chain {
 }
 
 /// The intersection points of two circles (none, or two, possibly equal).
-fn circle_circle(c0: Point, r0: f64, c1: Point, r1: f64) -> Vec<Point> {
+fn circle_circle(c0: Point, r0: f64, c1: Point, r1: f64) -> arrayvec::ArrayVec<Point, 2> {
     let d = c1 - c0;
     let l = d.norm();
     if l == 0.0 || l > r0 + r1 || l < (r0 - r1).abs() {
-        return Vec::new();
+        return arrayvec::ArrayVec::new();
     }
     let a = (r0 * r0 - r1 * r1 + l * l) / (2.0 * l);
     let h = (r0 * r0 - a * a).max(0.0).sqrt();
     let m = c0 + d * (a / l);
     let perp = Vector::new(-d.y, d.x) / l;
-    vec![m - perp * h, m + perp * h]
+    [m - perp * h, m + perp * h].into()
 }
 
 /// Where a chain is at a corner.
@@ -568,11 +638,19 @@ struct Run<'o> {
     /// [`ProbeOptions::figure_at`], and the figure taken then.
     figure_at: Option<usize>,
     snapshot: Option<FigureState>,
-    /// Bumped by every change to an entry's centre, radius, supporting lines or links, the
-    /// inputs of [`Run::chain`].
-    epoch: u64,
-    /// chain(i) as last computed, with the epoch it was computed in.
-    chains: std::cell::RefCell<Vec<Option<(u64, Chain)>>>,
+    /// chain(i) as last computed, with the inputs it was computed from ([`Run::chain_key`]).
+    chains: std::cell::RefCell<Vec<Option<(ChainKey, Chain)>>>,
+    /// corner_from(i, smin) as last computed, with its inputs: chain(i), chain(next(i)) and
+    /// smin (the disk D never changes).
+    corners: std::cell::RefCell<Vec<Option<CornerMemo>>>,
+    trig: TrigMemo,
+    /// [`Run::tnorm`] as last computed for a pair of entries (direct-mapped by the pair), with
+    /// the centres and radii it was computed from.
+    tangents: Box<[std::cell::Cell<TangentMemo>]>,
+    /// Reused buffers: the run of entries on a candidate line ([`Run::try_confirm`]) and their
+    /// places along it ([`Run::determines_line`]).
+    run_buf: std::collections::VecDeque<usize>,
+    ts_buf: std::cell::RefCell<Vec<f64>>,
 }
 
 impl Run<'_> {
@@ -592,7 +670,6 @@ impl Run<'_> {
     }
 
     fn link_after(&mut self, after: usize, mut en: Entry) -> usize {
-        self.epoch += 1;
         let id = self.e.len();
         if after == NIL {
             en.prev = id;
@@ -610,7 +687,6 @@ impl Run<'_> {
     }
 
     fn unlink(&mut self, i: usize) {
-        self.epoch += 1;
         let (p, n) = (self.e[i].prev, self.e[i].next);
         self.e[p].next = n;
         self.e[n].prev = p;
@@ -693,7 +769,7 @@ impl Run<'_> {
 
     fn go(&mut self, start: f64) -> Result<Vec<Point>, ProbingError> {
         let d = self.disk;
-        let x0 = d.center + d.radius * u(start);
+        let x0 = d.center + d.radius * self.trig.u(start);
         let f0 = self.read(x0, Vector::zeros())?;
         if f0 <= self.tol.zero {
             return Err(ProbingError::NotInsideDisk {
@@ -718,8 +794,17 @@ impl Run<'_> {
 
     // ---------------------------------------------------------------- geometry of ∂R
 
+    /// The normal of the common tangent of entries j and k (the line leaving j for k), from
+    /// the memo while both have the centres and radii it was computed from.
     fn tnorm(&self, j: usize, k: usize) -> Result<f64, ProbingError> {
         let (a, b) = (&self.e[j], &self.e[k]);
+        let key = [a.c.x, a.c.y, a.r, b.c.x, b.c.y, b.r].map(f64::to_bits);
+        let h = (j as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15) ^ (k as u64);
+        let slot = &self.tangents[(h.wrapping_mul(0xC2B2_AE3D_27D4_EB4F) >> 54) as usize];
+        let (sj, sk, skey, nu) = slot.get();
+        if sj == j && sk == k && skey == key {
+            return Ok(nu);
+        }
         let d = b.c - a.c;
         let l = d.norm();
         if l <= 1e-15 * self.disk.radius {
@@ -728,13 +813,39 @@ impl Run<'_> {
         if ((b.r - a.r) / l).abs() > 1.0 + 1e-9 {
             return Err(self.bad("a probe disk holds another without touching it"));
         }
-        Ok(tangent_normal(d, b.r - a.r))
+        let nu = tangent_normal(d, b.r - a.r);
+        slot.set((j, k, key, nu));
+        Ok(nu)
     }
 
-    /// chain(i), from the cache while no entry has changed since it was computed.
+    /// What chain(i) is computed from: i's centre and radius and, for a point with supporting
+    /// lines, its normal cone; otherwise the centres and radii of its two neighbours.
+    fn chain_key(&self, i: usize) -> ChainKey {
+        let en = &self.e[i];
+        let mut k = [0u64; 10];
+        k[1] = en.c.x.to_bits();
+        k[2] = en.c.y.to_bits();
+        if let Some((lo, hi)) = en.lines {
+            k[0] = 1;
+            k[3] = lo.to_bits();
+            k[4] = hi.to_bits();
+        } else {
+            let (p, n) = (&self.e[en.prev], &self.e[en.next]);
+            k[3] = en.r.to_bits();
+            for (o, nb) in [(4, n), (7, p)] {
+                k[o] = nb.c.x.to_bits();
+                k[o + 1] = nb.c.y.to_bits();
+                k[o + 2] = nb.r.to_bits();
+            }
+        }
+        ChainKey(k)
+    }
+
+    /// chain(i), from the cache while its inputs are those it was computed from.
     fn chain(&self, i: usize) -> Result<Chain, ProbingError> {
+        let key = self.chain_key(i);
         if let Some(Some((at, ch))) = self.chains.borrow().get(i) {
-            if *at == self.epoch {
+            if *at == key {
                 return Ok(*ch);
             }
         }
@@ -743,7 +854,7 @@ impl Run<'_> {
         if cache.len() <= i {
             cache.resize(self.e.len().max(i + 1), None);
         }
-        cache[i] = Some((self.epoch, ch));
+        cache[i] = Some((key, ch));
         Ok(ch)
     }
 
@@ -757,8 +868,8 @@ impl Run<'_> {
                 nout: hi,
                 a: en.c,
                 b: en.c,
-                din: w(lo),
-                dout: w(hi),
+                din: self.trig.w(lo),
+                dout: self.trig.w(hi),
                 arclen: 0.0,
                 full: turn(lo, hi).abs() <= 1e-12,
             });
@@ -769,7 +880,7 @@ impl Run<'_> {
         if span > TAU - 1e-6 {
             span -= TAU;
         }
-        let (ui, uo) = (u(nin), u(nout));
+        let (ui, uo) = (self.trig.u(nin), self.trig.u(nout));
         Ok(Chain {
             c: en.c,
             r: en.r,
@@ -794,7 +905,7 @@ impl Run<'_> {
                 best = Some((s, x, p, sk));
             }
         };
-        let mut hits = Vec::new();
+        let mut hits = Hits::new();
         // k's arriving line (t ≤ 0) and leaving line (t ≥ 0; the whole line if full).
         for (o, d, arriving) in [(ck.a, ck.din, true), (ck.b, ck.dout, false)] {
             hits.clear();
@@ -819,7 +930,7 @@ impl Run<'_> {
             }
         }
         if ck.r > 0.0 {
-            let mut ch_hits = Vec::new();
+            let mut ch_hits = Hits::new();
             ch.cross_circle(ck.c, ck.r, &mut ch_hits);
             for &(s, x) in &ch_hits {
                 if ch.dir_at(s, x).dot(&(x - ck.c)) < 0.0 {
@@ -834,7 +945,7 @@ impl Run<'_> {
 
     /// The first point at or after `smin` where the chain crosses ∂D outward (`out`) or inward.
     fn cross_d(&self, ch: &Chain, smin: f64, out: bool) -> Option<(f64, Point)> {
-        let mut hits = Vec::new();
+        let mut hits = Hits::new();
         ch.cross_circle(self.disk.center, self.disk.radius, &mut hits);
         let eps = 1e-9 * self.disk.radius;
         hits.into_iter()
@@ -845,10 +956,38 @@ impl Run<'_> {
             .min_by(|a, b| a.0.total_cmp(&b.0))
     }
 
+    /// [`Self::corner_from_chains`], from the cache while chain(i), chain(next(i)) and smin are
+    /// those it was computed from.
     fn corner_from(&self, i: usize, smin: f64) -> Result<Corner, ProbingError> {
-        let k = self.next(i);
         let ci = self.chain(i)?;
-        let ck = self.chain(k)?;
+        let ck = self.chain(self.next(i))?;
+        if let Some(Some(m)) = self.corners.borrow().get(i) {
+            if m.smin == smin.to_bits() && m.ci.same(&ci) && m.ck.same(&ck) {
+                return Ok(m.corner);
+            }
+        }
+        let corner = self.corner_from_chains(&ci, &ck, smin)?;
+        let mut cache = self.corners.borrow_mut();
+        if cache.len() <= i {
+            cache.resize(self.e.len().max(i + 1), None);
+        }
+        cache[i] = Some(CornerMemo {
+            ci,
+            ck,
+            smin: smin.to_bits(),
+            corner,
+        });
+        Ok(corner)
+    }
+
+    /// The corner of ∂R between chains ci and ck = chain(next(i)) at or after smin on ci.
+    fn corner_from_chains(
+        &self,
+        ci: &Chain,
+        ck: &Chain,
+        smin: f64,
+    ) -> Result<Corner, ProbingError> {
+        let (ci, ck) = (*ci, *ck);
         let meet = self.enter_s(&ci, &ck, smin);
         let exit = self.cross_d(&ci, smin, true);
         match (meet, exit) {
@@ -905,12 +1044,13 @@ impl Run<'_> {
     fn corner_probe(&self, c: &Corner) -> (Point, Vector) {
         match *c {
             Corner::Meet { x, ni, nk, .. } => {
-                let v = u(ni) + u(nk);
-                (x, if v.norm() > 1e-9 { v } else { u(ni) })
+                let v = self.trig.u(ni) + self.trig.u(nk);
+                (x, if v.norm() > 1e-9 { v } else { self.trig.u(ni) })
             }
-            Corner::Gap { exit, ni, .. } => {
-                (exit, u(ni) + (exit - self.disk.center) / self.disk.radius)
-            }
+            Corner::Gap { exit, ni, .. } => (
+                exit,
+                self.trig.u(ni) + (exit - self.disk.center) / self.disk.radius,
+            ),
         }
     }
 
@@ -919,7 +1059,6 @@ impl Run<'_> {
     /// Adds a supporting line (normal ν) at a point: the cone widens to hold it, and two
     /// distinct supporting lines make the point a vertex.
     fn add_normal(&mut self, i: usize, nu: f64) {
-        self.epoch += 1;
         let en = &mut self.e[i];
         let (lo, hi) = match en.lines {
             None => (nu, nu),
@@ -943,11 +1082,10 @@ impl Run<'_> {
 
     /// Makes disk i the point of it touching the line of normal ν.
     fn make_tangent_point(&mut self, i: usize, nu: f64) {
-        self.epoch += 1;
         let en = &mut self.e[i];
         if en.r > 0.0 {
             en.src = Some((en.c, en.r));
-            en.c -= en.r * u(nu);
+            en.c -= en.r * self.trig.u(nu);
             en.r = 0.0;
             en.tn.push(nu);
         }
@@ -964,7 +1102,7 @@ impl Run<'_> {
 
     /// The condense operation (§II.B) on j and k = next(j), and its point analogues. Returns
     /// the entries to revisit if anything changed.
-    fn condense_pair(&mut self, j: usize, k: usize) -> Result<Option<Vec<usize>>, ProbingError> {
+    fn condense_pair(&mut self, j: usize, k: usize) -> Result<Option<Revisit>, ProbingError> {
         if j == k {
             return Ok(None);
         }
@@ -978,7 +1116,6 @@ impl Run<'_> {
                 }
                 // A measured point keeps its place (see `misplaced_tangent_point`).
                 if self.e[k].zero > 0 && self.e[j].zero == 0 {
-                    self.epoch += 1;
                     self.e[j].c = bc;
                     self.e[j].src = self.e[k].src;
                 } else if self.e[j].src.is_none() {
@@ -1000,7 +1137,7 @@ impl Run<'_> {
                 // The link j → k vanishes; k's link to its successor is now j's.
                 self.e[j].joined = joined;
                 self.unlink(k);
-                Ok(Some(vec![j, self.prev(j), self.next(j)]))
+                Ok(Some([j, self.prev(j), self.next(j)].into()))
             }
             (true, false) | (false, true) => {
                 let (p, d) = if ar == 0.0 { (j, k) } else { (k, j) };
@@ -1023,7 +1160,7 @@ impl Run<'_> {
                     self.e[p].tn.push(nu);
                 }
                 self.unlink(d);
-                Ok(Some(vec![p, self.prev(p), self.next(p)]))
+                Ok(Some([p, self.prev(p), self.next(p)].into()))
             }
             (false, false) => {
                 let l = (ac - bc).norm();
@@ -1041,7 +1178,7 @@ impl Run<'_> {
                     if l <= tol.point && (br - sr).abs() <= tol.zero {
                         // The same disk twice.
                         self.unlink(small);
-                        return Ok(Some(vec![big, self.prev(big), self.next(big)]));
+                        return Ok(Some([big, self.prev(big), self.next(big)].into()));
                     }
                     return Err(self.bad("a probe disk lies inside another without touching it"));
                 }
@@ -1053,7 +1190,6 @@ impl Run<'_> {
                 } else {
                     Vec::new()
                 };
-                self.epoch += 1;
                 let en = &mut self.e[small];
                 en.src = Some((en.c, en.r));
                 en.c = p;
@@ -1062,7 +1198,7 @@ impl Run<'_> {
                 en.lines = None;
                 self.add_normal(small, nu);
                 self.unlink(big);
-                Ok(Some(vec![small, self.prev(small), self.next(small)]))
+                Ok(Some([small, self.prev(small), self.next(small)].into()))
             }
         }
     }
@@ -1083,7 +1219,7 @@ impl Run<'_> {
         } else {
             b.lines.map(|(lo, _)| lo)
         };
-        nu.is_some_and(|nu| w(nu).dot(&(b.c - a.c)) < 0.0)
+        nu.is_some_and(|nu| self.trig.w(nu).dot(&(b.c - a.c)) < 0.0)
     }
 
     /// Whether the run of entries touching the line of normal ν proves it an edge (§II.F, "a
@@ -1101,11 +1237,10 @@ impl Run<'_> {
     /// at least `SPREAD` of the run's length (and `SEPARATE` × R) away, so that a vertex hidden
     /// between members cannot tilt the line by more than the tangency tolerance over SPREAD.
     fn determines_line(&self, run: &std::collections::VecDeque<usize>, nu: f64) -> bool {
-        let (d, un) = (w(nu), u(nu));
-        let ts: Vec<f64> = run
-            .iter()
-            .map(|&m| d.dot(&self.touch(m, un).coords))
-            .collect();
+        let (d, un) = (self.trig.w(nu), self.trig.u(nu));
+        let mut ts = self.ts_buf.borrow_mut();
+        ts.clear();
+        ts.extend(run.iter().map(|&m| d.dot(&self.touch(m, un).coords)));
         let span = ts[ts.len() - 1] - ts[0];
         let sep = SEPARATE * self.tol.tangent;
         // A vertex hidden between members at distances a and b from a middle one, over a run
@@ -1196,9 +1331,8 @@ impl Run<'_> {
         self.e[j].joined = Some((nu, h));
     }
 
-    /// Confirms edges around entry i; returns the entries to revisit.
-    fn confirm_edges(&mut self, i: usize) -> Result<Vec<usize>, ProbingError> {
-        let mut changed = Vec::new();
+    /// Confirms edges around entry i; adds the entries to revisit to `work`.
+    fn confirm_edges(&mut self, i: usize, work: &mut Vec<usize>) -> Result<(), ProbingError> {
         let p = self.prev(i);
         let pp = self.prev(p);
         let n = self.next(i);
@@ -1211,59 +1345,63 @@ impl Run<'_> {
                 continue;
             }
             if let Some(v) = self.extend_line(j, k) {
-                changed.extend(v);
+                work.extend(v);
                 continue;
             }
-            if let Some(v) = self.try_confirm(j, k)? {
-                changed.extend(v);
-            }
+            self.try_confirm(j, k, work)?;
         }
-        Ok(changed)
+        Ok(())
     }
 
     /// A disk or point tangent to the confirmed line of its neighbour, ahead of it, is on it.
-    fn extend_line(&mut self, j: usize, k: usize) -> Option<Vec<usize>> {
+    fn extend_line(&mut self, j: usize, k: usize) -> Option<Revisit> {
         let slack = 1e-7 * self.disk.radius;
         let pj = self.prev(j);
         if let Some((nu, h)) = self.e[pj].joined {
-            let (un, wn) = (u(nu), w(nu));
+            let (un, wn) = (self.trig.u(nu), self.trig.w(nu));
             if pj != k
                 && self.on_line(k, un, h)
                 && wn.dot(&(self.touch(k, un) - self.e[j].c)) > -slack
             {
                 self.join(j, k, nu, h);
-                return Some(vec![j, k, self.next(k)]);
+                return Some([j, k, self.next(k)].into());
             }
         }
         if let Some((nu, h)) = self.e[k].joined {
             let nk = self.next(k);
-            let (un, wn) = (u(nu), w(nu));
+            let (un, wn) = (self.trig.u(nu), self.trig.w(nu));
             if nk != j
                 && self.on_line(j, un, h)
                 && wn.dot(&(self.e[k].c - self.touch(j, un))) > -slack
             {
                 self.join(j, k, nu, h);
-                return Some(vec![self.prev(j), j, k]);
+                return Some([self.prev(j), j, k].into());
             }
         }
         None
     }
 
     /// A line tangent to three p-disks is an edge (§II.F). Candidates through the pair (j, k):
-    /// their common tangent and the known supporting lines of either.
-    fn try_confirm(&mut self, j: usize, k: usize) -> Result<Option<Vec<usize>>, ProbingError> {
+    /// their common tangent and the known supporting lines of either. Adds the entries to
+    /// revisit to `work` and tells whether it confirmed a line.
+    fn try_confirm(
+        &mut self,
+        j: usize,
+        k: usize,
+        work: &mut Vec<usize>,
+    ) -> Result<bool, ProbingError> {
         // (ν, h, u(ν)): each normal's sine and cosine are taken once.
-        let mut cands = Vec::new();
+        let mut cands = arrayvec::ArrayVec::<_, 3>::new();
         if let Ok(nu) = self.tnorm(j, k) {
-            let (en, un) = (&self.e[j], u(nu));
+            let (en, un) = (&self.e[j], self.trig.u(nu));
             cands.push((nu, un.dot(&en.c.coords) - en.r, un));
         }
         if let Some((_, hi)) = self.e[j].lines {
-            let un = u(hi);
+            let un = self.trig.u(hi);
             cands.push((hi, un.dot(&self.e[j].c.coords), un));
         }
         if let Some((lo, _)) = self.e[k].lines {
-            let un = u(lo);
+            let un = self.trig.u(lo);
             cands.push((lo, un.dot(&self.e[k].c.coords), un));
         }
         let slack = 1e-7 * self.disk.radius;
@@ -1276,7 +1414,9 @@ impl Run<'_> {
                 continue;
             }
             // The run of consecutive entries on the line, each ahead of the one before.
-            let mut run = std::collections::VecDeque::from([j, k]);
+            let mut run = std::mem::take(&mut self.run_buf);
+            run.clear();
+            run.extend([j, k]);
             loop {
                 let f = run[0];
                 let b = self.prev(f);
@@ -1302,6 +1442,7 @@ impl Run<'_> {
                 run.push_back(a);
             }
             if !self.determines_line(&run, nu) {
+                self.run_buf = run;
                 continue;
             }
             let count = run.len();
@@ -1312,7 +1453,7 @@ impl Run<'_> {
                 if turn(nu, nu2).abs() <= REFIT {
                     let en = &self.e[f];
                     nu = nu2;
-                    h = u(nu2).dot(&en.c.coords) - en.r;
+                    h = self.trig.u(nu2).dot(&en.c.coords) - en.r;
                 }
             }
             if self.debug {
@@ -1334,12 +1475,13 @@ impl Run<'_> {
             if self.first_run.is_none() {
                 self.first_run = Some(run[0]);
             }
-            let mut v: Vec<usize> = run.iter().copied().collect();
-            v.push(self.prev(f));
-            v.push(self.next(l));
-            return Ok(Some(v));
+            work.extend(run.iter().copied());
+            work.push(self.prev(f));
+            work.push(self.next(l));
+            self.run_buf = run;
+            return Ok(true);
         }
-        Ok(None)
+        Ok(false)
     }
 
     fn settle(&mut self, id: usize) -> Result<(), ProbingError> {
@@ -1370,8 +1512,7 @@ impl Run<'_> {
                 work.extend(v);
                 continue;
             }
-            let v = self.confirm_edges(i)?;
-            work.extend(v);
+            self.confirm_edges(i, &mut work)?;
         }
         Ok(())
     }
@@ -1529,8 +1670,8 @@ impl Run<'_> {
                             on_i: Piece::Arc(phi),
                             nk,
                             ..
-                        } => (x, u(phi) + u(nk), true),
-                        _ => (chk.b, u(chk.nout), false),
+                        } => (x, self.trig.u(phi) + self.trig.u(nk), true),
+                        _ => (chk.b, self.trig.u(chk.nout), false),
                     };
                     (x, n, k, self.tol.zero, q)
                 }
@@ -1548,14 +1689,18 @@ impl Run<'_> {
                         self.e[k].is_point() && self.e[k].lines.is_none(),
                         self.e[j].lines,
                     ) {
-                        (true, Some((_, hi))) => {
-                            (self.e[j].c + half * w(hi), u(hi), j, self.tol.zero, false)
-                        }
+                        (true, Some((_, hi))) => (
+                            self.e[j].c + half * self.trig.w(hi),
+                            self.trig.u(hi),
+                            j,
+                            self.tol.zero,
+                            false,
+                        ),
                         _ => {
                             let ch = self.chain(k)?;
                             let s = -0.5 * (ch.a - self.e[j].c).norm();
                             let (x, n) = ch.at(s);
-                            (x, u(n), j, self.tol.zero, false)
+                            (x, self.trig.u(n), j, self.tol.zero, false)
                         }
                     }
                 }
@@ -1631,7 +1776,8 @@ impl Run<'_> {
         if en.r > 0.0 {
             ((x - en.c).norm() - en.r).abs() <= self.tol.point
         } else if let Some((lo, _)) = en.lines {
-            (u(lo).dot(&(x - en.c))).abs() <= self.tol.point && (x - en.c).norm() > self.tol.point
+            (self.trig.u(lo).dot(&(x - en.c))).abs() <= self.tol.point
+                && (x - en.c).norm() > self.tol.point
         } else {
             false
         }
@@ -1675,7 +1821,7 @@ impl Run<'_> {
                 return line_of((b + m - 1) % m);
             }
             let nu = ang(q - p) - PI / 2.0;
-            let un = u(nu);
+            let un = self.trig.u(nu);
             let h = un.dot(&p.coords);
             // Better than the chord of the two vertices, whose places are known to the nudge:
             // the common tangent of the p-disks behind the first and last members between
@@ -1704,7 +1850,7 @@ impl Run<'_> {
                 if o2 > o1 && l >= CHORD_MIN * self.disk.radius && ((rb - ra) / l).abs() < 1.0 {
                     let nt = tangent_normal(d, rb - ra);
                     if turn(nt, nu).abs() <= REFIT {
-                        return (nt, u(nt).dot(&pa.coords) - ra);
+                        return (nt, self.trig.u(nt).dot(&pa.coords) - ra);
                     }
                 }
             }
@@ -1734,7 +1880,7 @@ impl Run<'_> {
                 if turn(n1, n2) < 0.0 {
                     return Err(self.bad("the confirmed edges turn the wrong way"));
                 }
-                let (a, b) = (u(n1), u(n2));
+                let (a, b) = (self.trig.u(n1), self.trig.u(n2));
                 let det = a.x * b.y - a.y * b.x;
                 let c = self.e[ring[breaks[t]]].c;
                 let mut v = c;
@@ -1829,9 +1975,9 @@ impl Run<'_> {
             let en = &self.e[i];
             match en.lines {
                 Some((lo, hi)) if en.is_point() => {
-                    f.condensed.push((en.c, w(lo)));
+                    f.condensed.push((en.c, self.trig.w(lo)));
                     if turn(lo, hi) > SAME_NORMAL {
-                        f.condensed.push((en.c, w(hi)));
+                        f.condensed.push((en.c, self.trig.w(hi)));
                     }
                 }
                 _ if en.r > 0.0 => f.open_disks.push(Disk {
