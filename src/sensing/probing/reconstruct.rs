@@ -232,9 +232,11 @@ pub fn reconstruct_traced(
         figure_at: opts.figure_at,
         snapshot: None,
         chains: std::cell::RefCell::new(Vec::new()),
+        generations: std::cell::Cell::new(0),
         corners: std::cell::RefCell::new(Vec::new()),
         trig: TrigMemo::new(),
         run_buf: std::collections::VecDeque::new(),
+        work_buf: Vec::new(),
         ts_buf: std::cell::RefCell::new(Vec::new()),
         tangents: (0..1024)
             .map(|_| std::cell::Cell::new((NIL, NIL, [0; 6], 0.0)))
@@ -314,9 +316,20 @@ fn ang(v: Vector) -> f64 {
     v.y.atan2(v.x)
 }
 
+/// x.rem_euclid(2π), without the division where |x| < 2π (the same value: there x % 2π is x).
+fn wrap_tau(x: f64) -> f64 {
+    if (0.0..TAU).contains(&x) {
+        x
+    } else if x < 0.0 && x > -TAU {
+        x + TAU
+    } else {
+        x.rem_euclid(TAU)
+    }
+}
+
 /// b − a wrapped to (−π, π].
 fn turn(a: f64, b: f64) -> f64 {
-    let d = (b - a).rem_euclid(TAU);
+    let d = wrap_tau(b - a);
     if d > PI {
         d - TAU
     } else {
@@ -336,7 +349,7 @@ struct Entry {
     /// Zero readings at this point (a probe that read 0 here).
     zero: u32,
     /// Normals of the tangent lines of the real p-disks condensed into this point.
-    tn: Vec<f64>,
+    tn: smallvec::SmallVec<[f64; 2]>,
     /// Confirmed vertex.
     vertex: bool,
     /// For a point: the p-disk (centre, radius) that put it there, when there was one: the
@@ -358,7 +371,7 @@ impl Entry {
             r,
             lines: None,
             zero: 0,
-            tn: Vec::new(),
+            tn: smallvec::SmallVec::new(),
             vertex: false,
             src: None,
             joined: None,
@@ -409,18 +422,31 @@ impl TrigMemo {
 }
 
 /// The inputs of chain(i), bit for bit ([`Run::chain_key`]).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug)]
 struct ChainKey([u64; 10]);
+
+impl PartialEq for ChainKey {
+    fn eq(&self, o: &ChainKey) -> bool {
+        same_bits(&self.0, &o.0)
+    }
+}
+
+/// Whether two arrays of bits are equal, compared whole (no early exit, no call to memcmp:
+/// these compare in the innermost loop).
+fn same_bits<const N: usize>(a: &[u64; N], b: &[u64; N]) -> bool {
+    a.iter().zip(b).fold(0, |acc, (x, y)| acc | (x ^ y)) == 0
+}
 
 /// A common-tangent normal as last computed: the pair (j, k), the bits of their centres and
 /// radii, and the normal.
 type TangentMemo = (usize, usize, [u64; 6], f64);
 
-/// A corner as last computed, with what it was computed from.
+/// A corner as last computed, with what it was computed from: the generations of the two
+/// chains ([`Run::chain_and_generation`]) and the bits of smin.
 #[derive(Clone, Copy, Debug)]
 struct CornerMemo {
-    ci: Chain,
-    ck: Chain,
+    gi: u64,
+    gk: u64,
     smin: u64,
     corner: Corner,
 }
@@ -445,18 +471,6 @@ struct Chain {
 }
 
 impl Chain {
-    /// Bit-for-bit equality (a cached result holds only for the very same inputs).
-    fn same(&self, o: &Chain) -> bool {
-        let f = |c: &Chain| {
-            [
-                c.c.x, c.c.y, c.r, c.nin, c.nout, c.a.x, c.a.y, c.b.x, c.b.y, c.din.x, c.din.y,
-                c.dout.x, c.dout.y, c.arclen,
-            ]
-            .map(f64::to_bits)
-        };
-        f(self) == f(o) && self.full == o.full
-    }
-
     fn at(&self, s: f64) -> (Point, f64) {
         if s <= 0.0 {
             (self.a + s * self.din, self.nin)
@@ -557,7 +571,7 @@ impl Chain {
     /// The arc parameter of a point of the circle, if it is on the arc.
     fn arc_param(&self, x: Point) -> Option<f64> {
         let phi = ang(self.c - x);
-        let s = (self.nin - phi).rem_euclid(TAU) * self.r;
+        let s = wrap_tau(self.nin - phi) * self.r;
         let eps = 1e-12 * self.r.max(1.0);
         if s <= self.arclen + eps {
             Some(s.min(self.arclen))
@@ -639,9 +653,11 @@ struct Run<'o> {
     figure_at: Option<usize>,
     snapshot: Option<FigureState>,
     /// chain(i) as last computed, with the inputs it was computed from ([`Run::chain_key`]).
-    chains: std::cell::RefCell<Vec<Option<(ChainKey, Chain)>>>,
-    /// corner_from(i, smin) as last computed, with its inputs: chain(i), chain(next(i)) and
-    /// smin (the disk D never changes).
+    chains: std::cell::RefCell<Vec<Option<(ChainKey, Chain, u64)>>>,
+    /// The last generation handed out by [`Run::chain_and_generation`].
+    generations: std::cell::Cell<u64>,
+    /// corner_from(i, smin) as last computed, with its inputs: chain(i), chain(next(i)) (by
+    /// generation) and smin (the disk D never changes).
     corners: std::cell::RefCell<Vec<Option<CornerMemo>>>,
     trig: TrigMemo,
     /// [`Run::tnorm`] as last computed for a pair of entries (direct-mapped by the pair), with
@@ -650,6 +666,8 @@ struct Run<'o> {
     /// Reused buffers: the run of entries on a candidate line ([`Run::try_confirm`]) and their
     /// places along it ([`Run::determines_line`]).
     run_buf: std::collections::VecDeque<usize>,
+    /// [`Run::settle`]'s list of entries to revisit.
+    work_buf: Vec<usize>,
     ts_buf: std::cell::RefCell<Vec<f64>>,
 }
 
@@ -802,7 +820,7 @@ impl Run<'_> {
         let h = (j as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15) ^ (k as u64);
         let slot = &self.tangents[(h.wrapping_mul(0xC2B2_AE3D_27D4_EB4F) >> 54) as usize];
         let (sj, sk, skey, nu) = slot.get();
-        if sj == j && sk == k && skey == key {
+        if sj == j && sk == k && same_bits(&skey, &key) {
             return Ok(nu);
         }
         let d = b.c - a.c;
@@ -843,19 +861,27 @@ impl Run<'_> {
 
     /// chain(i), from the cache while its inputs are those it was computed from.
     fn chain(&self, i: usize) -> Result<Chain, ProbingError> {
+        self.chain_and_generation(i).map(|(ch, _)| ch)
+    }
+
+    /// chain(i) and its generation: a number that changes exactly when chain(i) is computed
+    /// from new inputs, unique over the run (so two chains of the same generation are equal).
+    fn chain_and_generation(&self, i: usize) -> Result<(Chain, u64), ProbingError> {
         let key = self.chain_key(i);
-        if let Some(Some((at, ch))) = self.chains.borrow().get(i) {
+        if let Some(Some((at, ch, generation))) = self.chains.borrow().get(i) {
             if *at == key {
-                return Ok(*ch);
+                return Ok((*ch, *generation));
             }
         }
         let ch = self.chain_uncached(i)?;
+        let generation = self.generations.get() + 1;
+        self.generations.set(generation);
         let mut cache = self.chains.borrow_mut();
         if cache.len() <= i {
             cache.resize(self.e.len().max(i + 1), None);
         }
-        cache[i] = Some((key, ch));
-        Ok(ch)
+        cache[i] = Some((key, ch, generation));
+        Ok((ch, generation))
     }
 
     fn chain_uncached(&self, i: usize) -> Result<Chain, ProbingError> {
@@ -876,7 +902,7 @@ impl Run<'_> {
         }
         let nin = self.tnorm(i, en.next)?;
         let nout = self.tnorm(en.prev, i)?;
-        let mut span = (nin - nout).rem_euclid(TAU);
+        let mut span = wrap_tau(nin - nout);
         if span > TAU - 1e-6 {
             span -= TAU;
         }
@@ -935,7 +961,7 @@ impl Run<'_> {
             for &(s, x) in &ch_hits {
                 if ch.dir_at(s, x).dot(&(x - ck.c)) < 0.0 {
                     let phi = ang(ck.c - x);
-                    let sa = ((ck.nin - phi).rem_euclid(TAU) * ck.r).min(ck.arclen);
+                    let sa = (wrap_tau(ck.nin - phi) * ck.r).min(ck.arclen);
                     take(s, x, Piece::Arc(phi), sa);
                 }
             }
@@ -959,10 +985,10 @@ impl Run<'_> {
     /// [`Self::corner_from_chains`], from the cache while chain(i), chain(next(i)) and smin are
     /// those it was computed from.
     fn corner_from(&self, i: usize, smin: f64) -> Result<Corner, ProbingError> {
-        let ci = self.chain(i)?;
-        let ck = self.chain(self.next(i))?;
+        let (ci, gi) = self.chain_and_generation(i)?;
+        let (ck, gk) = self.chain_and_generation(self.next(i))?;
         if let Some(Some(m)) = self.corners.borrow().get(i) {
-            if m.smin == smin.to_bits() && m.ci.same(&ci) && m.ck.same(&ck) {
+            if m.smin == smin.to_bits() && m.gi == gi && m.gk == gk {
                 return Ok(m.corner);
             }
         }
@@ -972,8 +998,8 @@ impl Run<'_> {
             cache.resize(self.e.len().max(i + 1), None);
         }
         cache[i] = Some(CornerMemo {
-            ci,
-            ck,
+            gi,
+            gk,
             smin: smin.to_bits(),
             corner,
         });
@@ -1186,9 +1212,9 @@ impl Run<'_> {
                 let p = bc + (sc - bc) * (br / l);
                 let nu = ang(bc - p);
                 let tn = if self.reliable_tangent(sr) {
-                    vec![nu, nu]
+                    smallvec::smallvec![nu, nu]
                 } else {
-                    Vec::new()
+                    smallvec::SmallVec::new()
                 };
                 let en = &mut self.e[small];
                 en.src = Some((en.c, en.r));
@@ -1413,14 +1439,16 @@ impl Run<'_> {
             if wn.dot(&(self.touch(k, un) - self.touch(j, un))) < -slack {
                 continue;
             }
-            // The run of consecutive entries on the line, each ahead of the one before.
+            // The run of consecutive entries on the line, each ahead of the one before. It is
+            // contiguous in the ring, so it holds its neighbour only once it holds the whole
+            // ring, and then the neighbour is its other end.
             let mut run = std::mem::take(&mut self.run_buf);
             run.clear();
             run.extend([j, k]);
             loop {
                 let f = run[0];
                 let b = self.prev(f);
-                if run.contains(&b)
+                if b == run[run.len() - 1]
                     || self.e[b].joined.is_some()
                     || !self.on_line(b, un, h)
                     || wn.dot(&(self.touch(f, un) - self.touch(b, un))) < -slack
@@ -1432,7 +1460,7 @@ impl Run<'_> {
             loop {
                 let l = run[run.len() - 1];
                 let a = self.next(l);
-                if run.contains(&a)
+                if a == run[0]
                     || self.e[l].joined.is_some()
                     || !self.on_line(a, un, h)
                     || wn.dot(&(self.touch(a, un) - self.touch(l, un))) < -slack
@@ -1485,7 +1513,9 @@ impl Run<'_> {
     }
 
     fn settle(&mut self, id: usize) -> Result<(), ProbingError> {
-        let mut work = vec![id];
+        let mut work = std::mem::take(&mut self.work_buf);
+        work.clear();
+        work.push(id);
         let mut guard = 0;
         while let Some(i) = work.pop() {
             guard += 1;
@@ -1514,6 +1544,7 @@ impl Run<'_> {
             }
             self.confirm_edges(i, &mut work)?;
         }
+        self.work_buf = work;
         Ok(())
     }
 
