@@ -234,11 +234,11 @@ pub fn reconstruct_traced(
         chains: std::cell::RefCell::new(Vec::new()),
         generations: std::cell::Cell::new(0),
         corners: std::cell::RefCell::new(Vec::new()),
-        trig: TrigMemo::new(),
+        trig: TrigMemo::new(memo_bits(opts.max_probes)),
         run_buf: std::collections::VecDeque::new(),
         work_buf: Vec::new(),
         ts_buf: std::cell::RefCell::new(Vec::new()),
-        tangents: (0..1024)
+        tangents: (0..1usize << memo_bits(opts.max_probes))
             .map(|_| std::cell::Cell::new((NIL, NIL, [0; 6], 0.0)))
             .collect(),
     };
@@ -389,23 +389,36 @@ impl Entry {
 /// A direct-mapped memo of the unit vectors u(ν) the run asks for again and again (the normals
 /// of supporting and confirmed lines), keyed by the angle's bits: a hit returns exactly what
 /// `cos` and `sin` return.
-struct TrigMemo(Box<[std::cell::Cell<(u64, f64, f64)>]>);
+struct TrigMemo {
+    slots: Box<[std::cell::Cell<(u64, f64, f64)>]>,
+    /// 64 − log2(the number of slots).
+    shift: u32,
+}
+
+/// The number of slots (log2) of the run's direct-mapped memos: enough for a few entries per
+/// probe of the budget, between 2^6 and 2^10, so that a short run does not pay for a table
+/// sized for a long one.
+fn memo_bits(budget: usize) -> u32 {
+    (2 * budget)
+        .next_power_of_two()
+        .trailing_zeros()
+        .clamp(6, 10)
+}
 
 impl TrigMemo {
-    const SIZE: usize = 512;
-
-    fn new() -> TrigMemo {
+    fn new(bits: u32) -> TrigMemo {
         // Every slot starts as the true entry for the angle 0.
-        TrigMemo(
-            (0..Self::SIZE)
+        TrigMemo {
+            slots: (0..1usize << bits)
                 .map(|_| std::cell::Cell::new((0, 1.0, 0.0)))
                 .collect(),
-        )
+            shift: 64 - bits,
+        }
     }
 
     fn u(&self, a: f64) -> Vector {
         let bits = a.to_bits();
-        let slot = &self.0[(bits.wrapping_mul(0x9E37_79B9_7F4A_7C15) >> 55) as usize];
+        let slot = &self.slots[(bits.wrapping_mul(0x9E37_79B9_7F4A_7C15) >> self.shift) as usize];
         let (b, c, s) = slot.get();
         if b == bits {
             return Vector::new(c, s);
@@ -818,7 +831,8 @@ impl Run<'_> {
         let (a, b) = (&self.e[j], &self.e[k]);
         let key = [a.c.x, a.c.y, a.r, b.c.x, b.c.y, b.r].map(f64::to_bits);
         let h = (j as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15) ^ (k as u64);
-        let slot = &self.tangents[(h.wrapping_mul(0xC2B2_AE3D_27D4_EB4F) >> 54) as usize];
+        let shift = 64 - self.tangents.len().trailing_zeros();
+        let slot = &self.tangents[(h.wrapping_mul(0xC2B2_AE3D_27D4_EB4F) >> shift) as usize];
         let (sj, sk, skey, nu) = slot.get();
         if sj == j && sk == k && same_bits(&skey, &key) {
             return Ok(nu);
