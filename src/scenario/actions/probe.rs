@@ -6,14 +6,19 @@
 //! logged on [`PROBES_TOPIC`] with its point, its reading and the known disk; the result goes on
 //! `/estimates`; and the action draws on `/scene`, in the `world` frame, what the paper draws in
 //! Fig. 1: the known disk D, every probe's p-disk (its point and the circle of its reading), the
-//! finger's route from its home through the probes, and the reconstructed polygon.
+//! finger's route from its home through the probes, and the reconstructed polygon; and, under
+//! `probe/<name>/fig1`, the state of the run a third of the way through (or where it stopped,
+//! if it failed): the cp-disks still open, the condensed ones with a stretch of their
+//! supporting line, the boundary of the neighbour-infeasible region R, and the query points Q
+//! (filled where they are in Q*).
 
 use super::super::run::{Runner, Stop};
 use crate::geometry::{Point, Polygon};
 use crate::log::{self, Disc, Label, Level, LogError, Polyline, Rgba, SceneEntity};
 use crate::sensing::probing::{
-    acute_angles, probe_bound, reconstruct, vertex_mismatch, Disk, NoisyOracle, ProbeOptions,
-    ProbeOracle, ProbeRecord, Reconstruction, RecordingOracle, Tolerances,
+    acute_angles, probe_bound, reconstruct, reconstruct_traced, vertex_mismatch, Disk, FigureState,
+    NoisyOracle, ProbeOptions, ProbeOracle, ProbeRecord, Reconstruction, RecordingOracle,
+    Tolerances,
 };
 use crate::sensing::scene::SceneProbe;
 use rand::Rng;
@@ -61,6 +66,90 @@ const READING: Rgba = Rgba::new(0.58, 0.20, 0.72, 0.8);
 const FINGER: Rgba = Rgba::new(0.58, 0.20, 0.72, 0.3);
 /// The reconstructed polygon.
 const RECONSTRUCTED: Rgba = Rgba::rgb(0.10, 0.60, 0.20);
+/// ∂R, the boundary of the neighbour-infeasible region.
+const REGION: Rgba = Rgba::rgb(0.90, 0.49, 0.13);
+/// Query points (Q; filled for Q*).
+const QUERY: Rgba = Rgba::rgb(0.15, 0.68, 0.38);
+/// cp-disks: open ones, condensed ones and their supporting lines.
+const CP_DISK: Rgba = Rgba::new(0.0, 0.0, 0.0, 0.8);
+
+/// Replays a run's recorded readings, to take its figure part of the way through. A probe
+/// placed anywhere but where the recorded run placed it reads NaN, which stops the replay with
+/// a typed error.
+struct Replayed<'a> {
+    records: &'a [ProbeRecord],
+    next: usize,
+}
+
+impl ProbeOracle for Replayed<'_> {
+    fn probe(&mut self, x: Point) -> f64 {
+        let reading = match self.records.get(self.next) {
+            Some(r) if r.point == x => r.reading,
+            _ => f64::NAN,
+        };
+        self.next += 1;
+        reading
+    }
+}
+
+/// The Fig. 1 entity: `figure`'s cp-disks, ∂R and query points.
+fn figure_entity(probe: &str, figure: &FigureState, size: f64) -> SceneEntity {
+    let thin = 0.01 * size;
+    let mut e = SceneEntity::new(format!("probe/{probe}/fig1"), "world");
+    for c in &figure.open_disks {
+        e = e.disc(Disc {
+            centre: c.center,
+            radius: c.radius,
+            colour: CP_DISK,
+            filled: false,
+        });
+    }
+    let l = 0.3 * size;
+    for (p, u) in &figure.condensed {
+        e = e
+            .polyline(Polyline {
+                points: vec![p - l * u, p + l * u],
+                closed: false,
+                colour: CP_DISK.with_alpha(0.4),
+                thickness: thin,
+            })
+            .disc(Disc {
+                centre: *p,
+                radius: 0.02 * size,
+                colour: CP_DISK,
+                filled: true,
+            });
+    }
+    for piece in &figure.region {
+        e = e.polyline(Polyline {
+            points: piece.clone(),
+            closed: false,
+            colour: REGION,
+            thickness: 1.5 * thin,
+        });
+    }
+    for (q, star) in &figure.query {
+        e = e.disc(Disc {
+            centre: *q,
+            radius: 0.04 * size,
+            colour: QUERY,
+            filled: *star,
+        });
+    }
+    if let Some(d) = figure.disk {
+        e = e.label(Label {
+            at: d.center + crate::geometry::Vector::new(0.0, -d.radius * 1.12),
+            text: format!(
+                "R and Q after {} probes ({} open cp-disks, {} query points)",
+                figure.after_probes,
+                figure.open_disks.len(),
+                figure.query.len()
+            ),
+            size: 0.12 * size,
+        });
+    }
+    e
+}
 
 /// Whether every probe lies outside the true polygon, judged by the polygon itself (exact
 /// predicates), not by the reading: `Ok` with the smallest distance from a probe to the
@@ -218,25 +307,45 @@ impl Runner<'_> {
                 &mut live
             };
             let mut rec = RecordingOracle::new(inner);
-            let result = reconstruct(&mut rec, disk, &opts);
+            let result = reconstruct_traced(&mut rec, disk, &opts);
             (result, rec.records)
         };
+        // Fig. 1: a finished run's state a third of the way through, from its own readings
+        // replayed; a failed run's state where it stopped.
+        let figure = match &result {
+            Ok(r) => {
+                let third = ProbeOptions {
+                    figure_at: Some((r.count() / 3).max(2)),
+                    ..opts
+                };
+                let mut replay = Replayed {
+                    records: &records,
+                    next: 0,
+                };
+                reconstruct(&mut replay, disk, &third)
+                    .ok()
+                    .map(|m| m.figure)
+            }
+            Err(f) => f.figure.clone(),
+        };
+        let result = result.map_err(|f| f.error);
         self.log_probes(probe, part, &disk, &records)?;
         let vertices: Vec<Point> = match &result {
             Ok(r) => r.vertices.clone(),
             Err(_) => Vec::new(),
         };
-        self.log.scene(
-            t,
-            &probe_entities(&Drawing {
-                probe,
-                home: def.home,
-                disk,
-                records: &records,
-                vertices: &vertices,
-                size,
-            }),
-        )?;
+        let mut entities = probe_entities(&Drawing {
+            probe,
+            home: def.home,
+            disk,
+            records: &records,
+            vertices: &vertices,
+            size,
+        });
+        if let Some(f) = &figure {
+            entities.push(figure_entity(probe, f, size));
+        }
+        self.log.scene(t, &entities)?;
         let outside = records_outside(&truth, &records);
         self.implicit.push(log::Expectation {
             what: what_outside,
