@@ -213,13 +213,18 @@ pub fn reconstruct_traced(
             "start_angle is not finite".into(),
         )));
     }
+    // The ring gains at most one entry a probe (and one a vertex placed without a probe):
+    // reserve for the budget, up to 4096 entries, so that the ring and its memos do not grow
+    // by copying in a run of a few thousand probes.
+    // Reserved pages that are never touched cost nothing.
+    let cap = opts.max_probes.saturating_mul(2).min(1 << 12);
     let mut run = Run {
         oracle,
-        probes: Vec::new(),
+        probes: Vec::with_capacity(cap / 2),
         disk,
         tol: opts.tolerances.scaled(disk.radius),
         budget: opts.max_probes,
-        e: Vec::new(),
+        e: Vec::with_capacity(cap),
         len: 0,
         first_run: None,
         stack: Vec::new(),
@@ -231,16 +236,14 @@ pub fn reconstruct_traced(
             .and_then(|v| v.parse().ok()),
         figure_at: opts.figure_at,
         snapshot: None,
-        chains: std::cell::RefCell::new(Vec::new()),
+        chains: std::cell::RefCell::new(Vec::with_capacity(cap)),
         generations: std::cell::Cell::new(0),
-        corners: std::cell::RefCell::new(Vec::new()),
-        trig: TrigMemo::new(memo_bits(opts.max_probes)),
+        corners: std::cell::RefCell::new(Vec::with_capacity(cap)),
+        trig: TrigMemo::new(MEMO_MIN_BITS),
         run_buf: std::collections::VecDeque::new(),
         work_buf: Vec::new(),
         ts_buf: std::cell::RefCell::new(Vec::new()),
-        tangents: (0..1usize << memo_bits(opts.max_probes))
-            .map(|_| std::cell::Cell::new((NIL, NIL, [0; 6], 0.0)))
-            .collect(),
+        tangents: tangent_memo(MEMO_MIN_BITS),
     };
     let outcome = run.go(opts.start_angle).and_then(|v| {
         if opts.verify {
@@ -395,14 +398,16 @@ struct TrigMemo {
     shift: u32,
 }
 
-/// The number of slots (log2) of the run's direct-mapped memos: enough for a few entries per
-/// probe of the budget, between 2^6 and 2^10, so that a short run does not pay for a table
-/// sized for a long one.
-fn memo_bits(budget: usize) -> u32 {
-    (2 * budget)
-        .next_power_of_two()
-        .trailing_zeros()
-        .clamp(6, 10)
+/// The run's direct-mapped memos start with 2^MEMO_MIN_BITS slots and double, emptied, while
+/// the ring has more than half as many entries, up to 2^MEMO_MAX_BITS: a short run does not pay
+/// for a table sized for a long one.
+const MEMO_MIN_BITS: u32 = 6;
+const MEMO_MAX_BITS: u32 = 10;
+
+fn tangent_memo(bits: u32) -> Box<[std::cell::Cell<TangentMemo>]> {
+    (0..1usize << bits)
+        .map(|_| std::cell::Cell::new((NIL, NIL, [0; 6], 0.0)))
+        .collect()
 }
 
 impl TrigMemo {
@@ -714,6 +719,12 @@ impl Run<'_> {
         }
         self.e.push(en);
         self.len += 1;
+        let bits = self.tangents.len().trailing_zeros();
+        if bits < MEMO_MAX_BITS && 2 * self.e.len() > self.tangents.len() {
+            // Memos only: emptying them changes no result.
+            self.tangents = tangent_memo(bits + 1);
+            self.trig = TrigMemo::new(bits + 1);
+        }
         id
     }
 
