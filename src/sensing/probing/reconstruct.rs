@@ -1287,7 +1287,7 @@ impl Run<'_> {
     /// With tolerances the tests are taken at a distance: the members on either side must be
     /// at least `SPREAD` of the run's length (and `SEPARATE` × R) away, so that a vertex hidden
     /// between members cannot tilt the line by more than the tangency tolerance over SPREAD.
-    fn determines_line(&self, run: &std::collections::VecDeque<usize>, nu: f64) -> bool {
+    fn determines_line(&self, run: &[usize], nu: f64) -> bool {
         let (d, un) = (self.trig.w(nu), self.trig.u(nu));
         let mut ts = self.ts_buf.borrow_mut();
         ts.clear();
@@ -1336,12 +1336,7 @@ impl Run<'_> {
     /// that touches P just past the *next* vertex can then pass for the edge (docs/probing.md,
     /// Decisions). Requiring the pair to be `gap` apart, as the other rules require of their
     /// members, makes the regular 900- and 1000-gons creep past their budget again.
-    fn measured_pair_and_another(
-        &self,
-        run: &std::collections::VecDeque<usize>,
-        ts: &[f64],
-        gap: f64,
-    ) -> bool {
+    fn measured_pair_and_another(&self, run: &[usize], ts: &[f64], gap: f64) -> bool {
         let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
         for (idx, &m) in run.iter().enumerate() {
             let en = &self.e[m];
@@ -1469,7 +1464,8 @@ impl Run<'_> {
             // ring, and then the neighbour is its other end.
             let mut run = std::mem::take(&mut self.run_buf);
             run.clear();
-            run.extend([j, k]);
+            run.push_back(j);
+            run.push_back(k);
             loop {
                 let f = run[0];
                 let b = self.prev(f);
@@ -1494,7 +1490,7 @@ impl Run<'_> {
                 }
                 run.push_back(a);
             }
-            if !self.determines_line(&run, nu) {
+            if !self.determines_line(run.make_contiguous(), nu) {
                 self.run_buf = run;
                 continue;
             }
