@@ -239,6 +239,7 @@ pub fn reconstruct_traced(
         chains: std::cell::RefCell::new(Vec::with_capacity(cap)),
         generations: std::cell::Cell::new(0),
         corners: std::cell::RefCell::new(Vec::with_capacity(cap)),
+        d_entries: std::cell::RefCell::new(Vec::with_capacity(cap)),
         trig: TrigMemo::new(MEMO_MIN_BITS),
         run_buf: std::collections::VecDeque::new(),
         work_buf: Vec::new(),
@@ -677,6 +678,8 @@ struct Run<'o> {
     /// corner_from(i, smin) as last computed, with its inputs: chain(i), chain(next(i)) (by
     /// generation) and smin (the disk D never changes).
     corners: std::cell::RefCell<Vec<Option<CornerMemo>>>,
+    /// [`Run::enters_d`] as last computed: the chain's generation and the arc length.
+    d_entries: std::cell::RefCell<Vec<Option<(u64, f64)>>>,
     trig: TrigMemo,
     /// [`Run::tnorm`] as last computed for a pair of entries (direct-mapped by the pair), with
     /// the centres and radii it was computed from.
@@ -1072,14 +1075,32 @@ impl Run<'_> {
         }
     }
 
+    /// The arc length at which chain(i) first enters D, from the memo while chain(i) is of the
+    /// generation it was computed for.
+    fn enters_d(&self, i: usize) -> Result<f64, ProbingError> {
+        let (ch, generation) = self.chain_and_generation(i)?;
+        if let Some(Some((g, s))) = self.d_entries.borrow().get(i) {
+            if *g == generation {
+                return Ok(*s);
+            }
+        }
+        let s = self
+            .cross_d(&ch, f64::NEG_INFINITY, false)
+            .map(|h| h.0)
+            .ok_or_else(|| self.bad("a chain never enters D"))?;
+        let mut memo = self.d_entries.borrow_mut();
+        if memo.len() <= i {
+            memo.resize(self.e.len().max(i + 1), None);
+        }
+        memo[i] = Some((generation, s));
+        Ok(s)
+    }
+
     /// Where chain(i) starts on ∂R: where chain(prev(i)) enters S(i).
     fn start_on(&self, i: usize, depth: u32) -> Result<f64, ProbingError> {
         let p = self.prev(i);
         let smin = if depth == 0 {
-            let cp = self.chain(p)?;
-            self.cross_d(&cp, f64::NEG_INFINITY, false)
-                .map(|h| h.0)
-                .ok_or_else(|| self.bad("a chain never enters D"))?
+            self.enters_d(p)?
         } else {
             self.start_on(p, depth - 1)?
         };
