@@ -983,6 +983,24 @@ impl Run<'_> {
                 break;
             }
         }
+        // chain(i) leaving on a line that grazes C(k) (both tangent to one edge of P, within
+        // the tangency tolerance): rounding may keep the line just clear of the circle, and
+        // chain(i) would run on to ∂D. It reaches S̄(k) at the point of tangency.
+        if ck.r > 0.0 && ck.arclen > 0.0 {
+            let m = ch.b - ck.c;
+            let t = -m.dot(&ch.dout);
+            let foot = ch.b + t * ch.dout;
+            let off = (foot - ck.c).norm() - ck.r;
+            if t >= 0.0 && off >= 0.0 && off <= self.tol.tangent {
+                let x = ck.c + (foot - ck.c) * (ck.r / (foot - ck.c).norm());
+                if let Some(sa) = ck.arc_param(x) {
+                    if self.debug {
+                        eprintln!("grazing corner at ({:.12}, {:.12}), off {off:e}", x.x, x.y);
+                    }
+                    take(ch.arclen + t, x, Piece::Arc(ang(ck.c - x)), sa);
+                }
+            }
+        }
         if ck.r > 0.0 {
             let mut ch_hits = Hits::new();
             ch.cross_circle(ck.c, ck.r, &mut ch_hits);
@@ -1592,6 +1610,16 @@ impl Run<'_> {
 
     // ---------------------------------------------------------------- the two phases
 
+    /// Whether ∂R turns at the corner: the two chains meet there with different normals, or
+    /// one leaves D. Where chain(i) only grazes C(next i) (both tangent to one edge of P), ∂R
+    /// runs straight through, and a zero reading there is a point of an edge, not a vertex.
+    fn is_sharp(c: &Corner) -> bool {
+        match *c {
+            Corner::Meet { ni, nk, .. } => turn(ni, nk).abs() > SAME_NORMAL,
+            Corner::Gap { .. } => true,
+        }
+    }
+
     fn is_q_star(c: &Corner) -> bool {
         !matches!(
             c,
@@ -1653,7 +1681,7 @@ impl Run<'_> {
             let pick = pick.map(|(i, c, _)| (i, c));
             let (i, c) = pick.ok_or_else(|| self.bad("the query set is empty"))?;
             let (x, nrm) = self.corner_probe(&c);
-            self.probe_at(x, nrm, i)?;
+            self.probe_at_zero(x, nrm, i, self.tol.zero, Self::is_sharp(&c))?;
         }
         Ok(())
     }
@@ -1789,11 +1817,11 @@ impl Run<'_> {
                     // region. A reading within a few nudges there is the vertex ending the
                     // edge (the corner is on ∂P and the edge cannot run past it).
                     let (x, n) = self.corner_probe(&c);
-                    (x, n, j, LINE_END_ZERO * self.tol.zero, true)
+                    (x, n, j, LINE_END_ZERO * self.tol.zero, Self::is_sharp(&c))
                 }
                 _ => {
                     let (x, n) = self.corner_probe(&c);
-                    (x, n, j, self.tol.zero, true)
+                    (x, n, j, self.tol.zero, Self::is_sharp(&c))
                 }
             };
             let (mut x, mut nrm, mut after, mut zero, mut at_corner) =
@@ -1812,7 +1840,8 @@ impl Run<'_> {
                         if let Ok(c) = self.corner(i) {
                             let (y, n) = self.corner_probe(&c);
                             if (y - x).norm() > self.tol.point {
-                                (x, nrm, after, zero, at_corner) = (y, n, i, self.tol.zero, true);
+                                (x, nrm, after, zero, at_corner) =
+                                    (y, n, i, self.tol.zero, Self::is_sharp(&c));
                                 found = true;
                                 break;
                             }
