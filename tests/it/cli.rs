@@ -1,6 +1,6 @@
 //! The command-line contract: exit codes, `--json` documents, complete logs on failure.
 
-use super::{inspect_log, json_of, scratch, tabletop};
+use super::{assert_exit, inspect_log, json_of, scratch, tabletop};
 
 #[test]
 fn a_failing_expectation_exits_1_and_leaves_a_complete_log() {
@@ -12,12 +12,7 @@ fn a_failing_expectation_exits_1_and_leaves_a_complete_log() {
         logs.to_str().unwrap(),
         "--json",
     ]);
-    assert_eq!(
-        out.status.code(),
-        Some(1),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    assert_exit(&out, 1);
     let doc = json_of(&out);
     let sc = &doc["scenarios"][0];
     assert_eq!(sc["name"], "failing_expectation");
@@ -87,12 +82,7 @@ fn render_draws_a_scenario() {
         "--out",
         svg.to_str().unwrap(),
     ]);
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    assert_exit(&out, 0);
     let text = std::fs::read_to_string(&svg).unwrap();
     assert!(text.starts_with("<svg") && text.trim_end().ends_with("</svg>"));
     // Two fences, one part, a scale bar.
@@ -182,12 +172,7 @@ fn render_draws_a_log_with_its_cone_rays_and_candidates() {
         dir.to_str().unwrap(),
         "--quiet",
     ]);
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    assert_exit(&out, 0);
     let log = dir.join("corner_cones.mcap");
     let msgs = read_messages(&log).unwrap();
 
@@ -290,12 +275,7 @@ fn render_draws_a_log_with_its_cone_rays_and_candidates() {
         "--out",
         svg.to_str().unwrap(),
     ]);
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    assert_exit(&out, 0);
     let all = std::fs::read_to_string(&svg).unwrap();
     assert!(all.starts_with("<svg") && all.trim_end().ends_with("</svg>"));
     assert!(all.contains("cam_east") && all.contains("bottom"));
@@ -344,12 +324,7 @@ fn sense_probe_draws_a_failed_run_where_it_stopped() {
         "--svg",
         svg.to_str().unwrap(),
     ]);
-    assert_eq!(
-        out.status.code(),
-        Some(1),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    assert_exit(&out, 1);
     let doc = json_of(&out);
     assert_eq!(doc["probes"].as_array().map(Vec::len), Some(6));
     assert_eq!(doc["count"], 6);
@@ -389,12 +364,7 @@ fn sense_probe_draws_the_figure_under_way() {
     let run = |a: Vec<String>| {
         let refs: Vec<&str> = a.iter().map(String::as_str).collect();
         let out = tabletop(&refs);
-        assert_eq!(
-            out.status.code(),
-            Some(0),
-            "{}",
-            String::from_utf8_lossy(&out.stderr)
-        );
+        assert_exit(&out, 0);
         json_of(&out)
     };
     let with = run(args(&mid, Some("9")));

@@ -11,7 +11,7 @@
 //!   message parses as JSON and is validated against it by [`validate`], which knows the
 //!   keywords the schemas use and refuses any other, so no constraint is silently skipped.
 
-use super::{json_of, root, scratch, tabletop};
+use super::{assert_exit, json_of, root, scratch, tabletop};
 use foxglove::messages as fg;
 use foxglove::prost_types::field_descriptor_proto::{Label, Type};
 use foxglove::prost_types::{DescriptorProto, FileDescriptorSet};
@@ -356,12 +356,7 @@ fn the_flagship_log_decodes_on_every_channel_with_its_schema() {
         dir.to_str().unwrap(),
         "--json",
     ]);
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    assert_exit(&out, 0);
     let doc = json_of(&out);
     let log = root().join(doc["scenarios"][0]["log"].as_str().unwrap());
     let bytes = std::fs::read(&log).unwrap();

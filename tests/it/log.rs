@@ -3,6 +3,7 @@
 //! type and compared by value with what the test asked to write; summary, statistics and
 //! indexes; temp-then-rename; determinism; corrupt files.
 
+use super::assert_exit;
 use foxglove::messages as fg;
 use prost::Message as _;
 use serde_json::json;
@@ -725,12 +726,7 @@ fn inspect_reports_topics_span_and_expectations() {
         .arg(&path)
         .output()
         .unwrap();
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    assert_exit(&out, 0);
     let doc: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(doc["start"], json!(0.0));
     assert_eq!(doc["end"], json!(2.0));

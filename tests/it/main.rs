@@ -40,15 +40,21 @@ pub fn json_of(out: &Output) -> serde_json::Value {
     })
 }
 
-/// `tabletop inspect LOG --json`, which must succeed: its document and the topic names.
-pub fn inspect_log(log: &Path) -> (serde_json::Value, Vec<String>) {
-    let out = tabletop(&["inspect", log.to_str().unwrap(), "--json"]);
+/// Asserts that a run of the binary exited with `code`, showing its stderr if not.
+#[track_caller]
+pub fn assert_exit(out: &Output, code: i32) {
     assert_eq!(
         out.status.code(),
-        Some(0),
+        Some(code),
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
+}
+
+/// `tabletop inspect LOG --json`, which must succeed: its document and the topic names.
+pub fn inspect_log(log: &Path) -> (serde_json::Value, Vec<String>) {
+    let out = tabletop(&["inspect", log.to_str().unwrap(), "--json"]);
+    assert_exit(&out, 0);
     let doc = json_of(&out);
     let topics = doc["topics"]
         .as_array()
