@@ -887,6 +887,15 @@ impl Run<'_> {
         ChainKey(k)
     }
 
+    /// Stores entry i's value in one of the per-entry memos, growing it to the ring's size.
+    fn remember<T: Clone>(&self, memo: &std::cell::RefCell<Vec<Option<T>>>, i: usize, value: T) {
+        let mut memo = memo.borrow_mut();
+        if memo.len() <= i {
+            memo.resize(self.e.len().max(i + 1), None);
+        }
+        memo[i] = Some(value);
+    }
+
     /// chain(i), from the cache while its inputs are those it was computed from.
     fn chain(&self, i: usize) -> Result<Chain, ProbingError> {
         self.chain_and_generation(i).map(|(ch, _)| ch)
@@ -904,11 +913,7 @@ impl Run<'_> {
         let ch = self.chain_uncached(i)?;
         let generation = self.generations.get() + 1;
         self.generations.set(generation);
-        let mut cache = self.chains.borrow_mut();
-        if cache.len() <= i {
-            cache.resize(self.e.len().max(i + 1), None);
-        }
-        cache[i] = Some((key, ch, generation));
+        self.remember(&self.chains, i, (key, ch, generation));
         Ok((ch, generation))
     }
 
@@ -1039,16 +1044,16 @@ impl Run<'_> {
             }
         }
         let corner = self.corner_from_chains(&ci, &ck, smin)?;
-        let mut cache = self.corners.borrow_mut();
-        if cache.len() <= i {
-            cache.resize(self.e.len().max(i + 1), None);
-        }
-        cache[i] = Some(CornerMemo {
-            gi,
-            gk,
-            smin: smin.to_bits(),
-            corner,
-        });
+        self.remember(
+            &self.corners,
+            i,
+            CornerMemo {
+                gi,
+                gk,
+                smin: smin.to_bits(),
+                corner,
+            },
+        );
         Ok(corner)
     }
 
@@ -1106,11 +1111,7 @@ impl Run<'_> {
             .cross_d(&ch, f64::NEG_INFINITY, false)
             .map(|h| h.0)
             .ok_or_else(|| self.bad("a chain never enters D"))?;
-        let mut memo = self.d_entries.borrow_mut();
-        if memo.len() <= i {
-            memo.resize(self.e.len().max(i + 1), None);
-        }
-        memo[i] = Some((generation, s));
+        self.remember(&self.d_entries, i, (generation, s));
         Ok(s)
     }
 
