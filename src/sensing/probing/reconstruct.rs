@@ -245,6 +245,7 @@ pub fn reconstruct_traced(
         work_buf: Vec::new(),
         ts_buf: std::cell::RefCell::new(Vec::new()),
         tangents: tangent_memo(MEMO_MIN_BITS),
+        epoch: 0,
     };
     let outcome = run.go(opts.start_angle).and_then(|v| {
         if opts.verify {
@@ -366,6 +367,11 @@ struct Entry {
     prev: usize,
     next: usize,
     alive: bool,
+    /// The settle epoch ([`Run::epoch`]) at which the link to the next entry was last found
+    /// to condense nothing, and to confirm nothing: within one epoch the ring has not changed,
+    /// so the same test would find the same.
+    no_condense: u64,
+    no_line: u64,
 }
 
 impl Entry {
@@ -382,6 +388,8 @@ impl Entry {
             prev: NIL,
             next: NIL,
             alive: true,
+            no_condense: 0,
+            no_line: 0,
         }
     }
 
@@ -690,6 +698,8 @@ struct Run<'o> {
     /// [`Run::settle`]'s list of entries to revisit.
     work_buf: Vec<usize>,
     ts_buf: std::cell::RefCell<Vec<f64>>,
+    /// Bumped whenever [`Run::settle`] starts or changes the ring; see `Entry::no_line`.
+    epoch: u64,
 }
 
 impl Run<'_> {
@@ -1427,14 +1437,19 @@ impl Run<'_> {
                 continue;
             }
             let k = self.next(j);
-            if j == k || self.e[j].joined.is_some() {
+            if j == k || self.e[j].joined.is_some() || self.e[j].no_line == self.epoch {
                 continue;
             }
             if let Some(v) = self.extend_line(j, k) {
+                self.epoch += 1;
                 work.extend(v);
                 continue;
             }
-            self.try_confirm(j, k, work)?;
+            if self.try_confirm(j, k, work)? {
+                self.epoch += 1;
+            } else {
+                self.e[j].no_line = self.epoch;
+            }
         }
         Ok(())
     }
@@ -1577,6 +1592,8 @@ impl Run<'_> {
         let mut work = std::mem::take(&mut self.work_buf);
         work.clear();
         work.push(id);
+        // Anything may have changed since the last settle.
+        self.epoch += 1;
         let mut guard = 0;
         while let Some(i) = work.pop() {
             guard += 1;
@@ -1594,12 +1611,17 @@ impl Run<'_> {
             let n = self.next(i);
             let mut did = None;
             for (a, b) in [(p, i), (i, n)] {
+                if self.e[a].no_condense == self.epoch {
+                    continue;
+                }
                 if let Some(v) = self.condense_pair(a, b)? {
                     did = Some(v);
                     break;
                 }
+                self.e[a].no_condense = self.epoch;
             }
             if let Some(v) = did {
+                self.epoch += 1;
                 work.extend(v);
                 continue;
             }
