@@ -218,13 +218,14 @@ pub fn reconstruct_traced(
     // by copying in a run of a few thousand probes.
     // Reserved pages that are never touched cost nothing.
     let cap = opts.max_probes.saturating_mul(2).min(1 << 12);
+    let scratch = Scratch::take(cap);
     let mut run = Run {
         oracle,
         probes: Vec::with_capacity(cap / 2),
         disk,
         tol: opts.tolerances.scaled(disk.radius),
         budget: opts.max_probes,
-        e: Vec::with_capacity(cap),
+        e: scratch.e,
         len: 0,
         first_run: None,
         stack: Vec::new(),
@@ -236,10 +237,10 @@ pub fn reconstruct_traced(
             .and_then(|v| v.parse().ok()),
         figure_at: opts.figure_at,
         snapshot: None,
-        chains: std::cell::RefCell::new(Vec::with_capacity(cap)),
+        chains: std::cell::RefCell::new(scratch.chains),
         generations: std::cell::Cell::new(0),
-        corners: std::cell::RefCell::new(Vec::with_capacity(cap)),
-        d_entries: std::cell::RefCell::new(Vec::with_capacity(cap)),
+        corners: std::cell::RefCell::new(scratch.corners),
+        d_entries: std::cell::RefCell::new(scratch.d_entries),
         trig: TrigMemo::new(MEMO_MIN_BITS),
         run_buf: std::collections::VecDeque::new(),
         work_buf: Vec::new(),
@@ -273,6 +274,62 @@ pub fn reconstruct_traced(
         probes: std::mem::take(&mut run.probes),
         vertices,
     })
+}
+
+/// The run's largest buffers: the ring and its per-entry memos, a few hundred bytes an entry.
+/// A finished run leaves them, emptied, to the next run on its thread, so that a caller who
+/// reconstructs many parts does not pay for fresh pages (page faults were an eighth of a
+/// 1000-gon's run) each time. Buffers that grew past [`Scratch::KEEP`] entries are dropped.
+#[derive(Default)]
+struct Scratch {
+    e: Vec<Entry>,
+    chains: Vec<Option<(ChainKey, Chain, u64)>>,
+    corners: Vec<Option<CornerMemo>>,
+    d_entries: Vec<Option<(u64, f64)>>,
+}
+
+thread_local! {
+    static SCRATCH: std::cell::RefCell<Option<Scratch>> = const { std::cell::RefCell::new(None) };
+}
+
+impl Scratch {
+    const KEEP: usize = 1 << 13;
+
+    /// The thread's buffers (or new ones), empty, with room for `cap` entries.
+    fn take(cap: usize) -> Scratch {
+        let mut s = SCRATCH
+            .with(|cell| cell.borrow_mut().take())
+            .unwrap_or_default();
+        s.e.reserve(cap);
+        s.chains.reserve(cap);
+        s.corners.reserve(cap);
+        s.d_entries.reserve(cap);
+        s
+    }
+
+    /// Leaves the buffers, emptied, for the thread's next run.
+    fn give_back(mut self) {
+        if self.e.capacity() > Self::KEEP {
+            return;
+        }
+        self.e.clear();
+        self.chains.clear();
+        self.corners.clear();
+        self.d_entries.clear();
+        SCRATCH.with(|cell| *cell.borrow_mut() = Some(self));
+    }
+}
+
+impl Drop for Run<'_> {
+    fn drop(&mut self) {
+        Scratch {
+            e: std::mem::take(&mut self.e),
+            chains: std::mem::take(self.chains.get_mut()),
+            corners: std::mem::take(self.corners.get_mut()),
+            d_entries: std::mem::take(self.d_entries.get_mut()),
+        }
+        .give_back();
+    }
 }
 
 const NIL: usize = usize::MAX;
@@ -969,9 +1026,12 @@ impl Run<'_> {
     fn enter_s(&self, ch: &Chain, ck: &Chain, smin: f64) -> Option<(f64, Point, Piece, f64)> {
         let eps = 1e-9 * self.disk.radius;
         let mut best: Option<(f64, Point, Piece, f64)> = None;
-        let mut take = |s: f64, x: Point, p: Piece, sk: f64| {
-            if s >= smin - eps && best.is_none_or(|b| s < b.0) {
-                best = Some((s, x, p, sk));
+        let wants = |best: &Option<(f64, Point, Piece, f64)>, s: f64| {
+            s >= smin - eps && best.is_none_or(|b| s < b.0)
+        };
+        let take = |best: &mut Option<(f64, Point, Piece, f64)>, s, x, p, sk| {
+            if wants(best, s) {
+                *best = Some((s, x, p, sk));
             }
         };
         let mut hits = Hits::new();
@@ -991,7 +1051,7 @@ impl Run<'_> {
                     } else {
                         (Piece::Out, ck.arclen + t.max(0.0))
                     };
-                    take(s, x, p, sk);
+                    take(&mut best, s, x, p, sk);
                 }
             }
             if ck.full {
@@ -1006,13 +1066,13 @@ impl Run<'_> {
             let t = -m.dot(&ch.dout);
             let foot = ch.b + t * ch.dout;
             let off = (foot - ck.c).norm() - ck.r;
-            if t >= 0.0 && off >= 0.0 && off <= self.tol.tangent {
+            if t >= 0.0 && off >= 0.0 && off <= self.tol.tangent && wants(&best, ch.arclen + t) {
                 let x = ck.c + (foot - ck.c) * (ck.r / (foot - ck.c).norm());
                 if let Some(sa) = ck.arc_param(x) {
                     if self.debug {
                         eprintln!("grazing corner at ({:.12}, {:.12}), off {off:e}", x.x, x.y);
                     }
-                    take(ch.arclen + t, x, Piece::Arc(ang(ck.c - x)), sa);
+                    take(&mut best, ch.arclen + t, x, Piece::Arc(ang(ck.c - x)), sa);
                 }
             }
         }
@@ -1020,10 +1080,11 @@ impl Run<'_> {
             let mut ch_hits = Hits::new();
             ch.cross_circle(ck.c, ck.r, &mut ch_hits);
             for &(s, x) in &ch_hits {
-                if ch.dir_at(s, x).dot(&(x - ck.c)) < 0.0 {
+                // The angle is needed only for a crossing that would be kept.
+                if wants(&best, s) && ch.dir_at(s, x).dot(&(x - ck.c)) < 0.0 {
                     let phi = ang(ck.c - x);
                     let sa = (wrap_tau(ck.nin - phi) * ck.r).min(ck.arclen);
-                    take(s, x, Piece::Arc(phi), sa);
+                    take(&mut best, s, x, Piece::Arc(phi), sa);
                 }
             }
         }
@@ -1035,7 +1096,8 @@ impl Run<'_> {
         let mut hits = Hits::new();
         ch.cross_circle(self.disk.center, self.disk.radius, &mut hits);
         let eps = 1e-9 * self.disk.radius;
-        hits.into_iter()
+        hits.iter()
+            .copied()
             .filter(|&(s, x)| {
                 let radial = ch.dir_at(s, x).dot(&(x - self.disk.center));
                 s >= smin - eps && if out { radial > 0.0 } else { radial < 0.0 }
