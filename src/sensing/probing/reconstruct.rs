@@ -242,7 +242,7 @@ pub fn reconstruct_traced(
         corners: std::cell::RefCell::new(scratch.corners),
         d_entries: std::cell::RefCell::new(scratch.d_entries),
         trig: TrigMemo::new(MEMO_MIN_BITS),
-        run_buf: std::collections::VecDeque::new(),
+        run_buf: Vec::new(),
         work_buf: Vec::new(),
         ts_buf: std::cell::RefCell::new(Vec::new()),
         tangents: tangent_memo(MEMO_MIN_BITS),
@@ -751,7 +751,7 @@ struct Run<'o> {
     tangents: Box<[std::cell::Cell<TangentMemo>]>,
     /// Reused buffers: the run of entries on a candidate line ([`Run::try_confirm`]) and their
     /// places along it ([`Run::determines_line`]).
-    run_buf: std::collections::VecDeque<usize>,
+    run_buf: Vec<usize>,
     /// [`Run::settle`]'s list of entries to revisit.
     work_buf: Vec<usize>,
     ts_buf: std::cell::RefCell<Vec<f64>>,
@@ -1568,7 +1568,7 @@ impl Run<'_> {
             cands.push((lo, un.dot(&self.e[k].c.coords), un));
         }
         let slack = 1e-7 * self.disk.radius;
-        for (nu, h, un) in cands {
+        for &(nu, h, un) in &cands {
             let wn = Vector::new(-un.y, un.x);
             if !(self.on_line(j, un, h) && self.on_line(k, un, h)) {
                 continue;
@@ -1579,35 +1579,38 @@ impl Run<'_> {
             // The run of consecutive entries on the line, each ahead of the one before. It is
             // contiguous in the ring, so it holds its neighbour only once it holds the whole
             // ring, and then the neighbour is its other end.
-            let mut run = std::mem::take(&mut self.run_buf);
-            run.clear();
-            run.push_back(j);
-            run.push_back(k);
+            let (mut f, mut l) = (j, k);
             loop {
-                let f = run[0];
                 let b = self.prev(f);
-                if b == run[run.len() - 1]
+                if b == l
                     || self.e[b].joined.is_some()
                     || !self.on_line(b, un, h)
                     || wn.dot(&(self.touch(f, un) - self.touch(b, un))) < -slack
                 {
                     break;
                 }
-                run.push_front(b);
+                f = b;
             }
             loop {
-                let l = run[run.len() - 1];
                 let a = self.next(l);
-                if a == run[0]
+                if a == f
                     || self.e[l].joined.is_some()
                     || !self.on_line(a, un, h)
                     || wn.dot(&(self.touch(a, un) - self.touch(l, un))) < -slack
                 {
                     break;
                 }
-                run.push_back(a);
+                l = a;
             }
-            if !self.determines_line(run.make_contiguous(), nu) {
+            let mut run = std::mem::take(&mut self.run_buf);
+            run.clear();
+            let mut m = f;
+            run.push(m);
+            while m != l {
+                m = self.next(m);
+                run.push(m);
+            }
+            if !self.determines_line(&run, nu) {
                 self.run_buf = run;
                 continue;
             }
