@@ -526,7 +526,7 @@ fn same_bits<const N: usize>(a: &[u64; N], b: &[u64; N]) -> bool {
 type TangentMemo = (usize, usize, [u64; 6], f64);
 
 /// A corner as last computed, with what it was computed from: the generations of the two
-/// chains ([`Run::chain_and_generation`]) and the bits of smin.
+/// chains ([`Run::generation`]) and the bits of smin.
 #[derive(Clone, Copy, Debug)]
 struct CornerMemo {
     gi: u64,
@@ -738,7 +738,7 @@ struct Run<'o> {
     snapshot: Option<FigureState>,
     /// chain(i) as last computed, with the inputs it was computed from ([`Run::chain_key`]).
     chains: std::cell::RefCell<Vec<Option<(ChainKey, Chain, u64)>>>,
-    /// The last generation handed out by [`Run::chain_and_generation`].
+    /// The last generation handed out by [`Run::generation`].
     generations: std::cell::Cell<u64>,
     /// corner_from(i, smin) as last computed, with its inputs: chain(i), chain(next(i)) (by
     /// generation) and smin (the disk D never changes).
@@ -965,23 +965,34 @@ impl Run<'_> {
 
     /// chain(i), from the cache while its inputs are those it was computed from.
     fn chain(&self, i: usize) -> Result<Chain, ProbingError> {
-        self.chain_and_generation(i).map(|(ch, _)| ch)
+        self.generation(i)?;
+        Ok(self.memo_chain(i))
     }
 
-    /// chain(i) and its generation: a number that changes exactly when chain(i) is computed
+    /// The generation of chain(i): a number that changes exactly when chain(i) is computed
     /// from new inputs, unique over the run (so two chains of the same generation are equal).
-    fn chain_and_generation(&self, i: usize) -> Result<(Chain, u64), ProbingError> {
+    /// The chain is computed into the memo if its inputs changed; callers that only compare
+    /// generations (the corner and D-entry memos) so copy no chain.
+    fn generation(&self, i: usize) -> Result<u64, ProbingError> {
         let key = self.chain_key(i);
-        if let Some(Some((at, ch, generation))) = self.chains.borrow().get(i) {
+        if let Some(Some((at, _, generation))) = self.chains.borrow().get(i) {
             if *at == key {
-                return Ok((*ch, *generation));
+                return Ok(*generation);
             }
         }
         let ch = self.chain_uncached(i)?;
         let generation = self.generations.get() + 1;
         self.generations.set(generation);
         self.remember(&self.chains, i, (key, ch, generation));
-        Ok((ch, generation))
+        Ok(generation)
+    }
+
+    /// chain(i) from the memo, right after [`Self::generation`] made it current.
+    fn memo_chain(&self, i: usize) -> Chain {
+        match self.chains.borrow().get(i) {
+            Some(Some((_, ch, _))) => *ch,
+            _ => unreachable!("generation() stores chain({i}) before it is read"),
+        }
     }
 
     fn chain_uncached(&self, i: usize) -> Result<Chain, ProbingError> {
@@ -1108,14 +1119,14 @@ impl Run<'_> {
     /// [`Self::corner_from_chains`], from the cache while chain(i), chain(next(i)) and smin are
     /// those it was computed from.
     fn corner_from(&self, i: usize, smin: f64) -> Result<Corner, ProbingError> {
-        let (ci, gi) = self.chain_and_generation(i)?;
-        let (ck, gk) = self.chain_and_generation(self.next(i))?;
+        let k = self.next(i);
+        let (gi, gk) = (self.generation(i)?, self.generation(k)?);
         if let Some(Some(m)) = self.corners.borrow().get(i) {
             if m.smin == smin.to_bits() && m.gi == gi && m.gk == gk {
                 return Ok(m.corner);
             }
         }
-        let corner = self.corner_from_chains(&ci, &ck, smin)?;
+        let corner = self.corner_from_chains(&self.memo_chain(i), &self.memo_chain(k), smin)?;
         self.remember(
             &self.corners,
             i,
@@ -1173,14 +1184,14 @@ impl Run<'_> {
     /// The arc length at which chain(i) first enters D, from the memo while chain(i) is of the
     /// generation it was computed for.
     fn enters_d(&self, i: usize) -> Result<f64, ProbingError> {
-        let (ch, generation) = self.chain_and_generation(i)?;
+        let generation = self.generation(i)?;
         if let Some(Some((g, s))) = self.d_entries.borrow().get(i) {
             if *g == generation {
                 return Ok(*s);
             }
         }
         let s = self
-            .cross_d(&ch, f64::NEG_INFINITY, false)
+            .cross_d(&self.memo_chain(i), f64::NEG_INFINITY, false)
             .map(|h| h.0)
             .ok_or_else(|| self.bad("a chain never enters D"))?;
         self.remember(&self.d_entries, i, (generation, s));
