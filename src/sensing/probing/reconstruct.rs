@@ -2211,6 +2211,14 @@ impl Run<'_> {
     /// enters S(next k) or leaves D, sampled along its arc. A link on a confirmed edge ends the
     /// piece at the entry itself (the edge is drawn as a segment).
     fn region_piece(&self, k: usize) -> Option<Vec<Point>> {
+        if self.e[k].is_point()
+            && self.e[k].joined.is_some()
+            && self.e[self.prev(k)].joined.is_some()
+        {
+            // A point between two confirmed edges (every entry, at the end): its chain has no
+            // arc, and the edges are drawn as segments.
+            return None;
+        }
         let ch = self.chain(k).ok()?;
         let s0 = if self.e[self.prev(k)].joined.is_some() {
             0.0
