@@ -1411,6 +1411,10 @@ impl Run<'_> {
     /// at least `SPREAD` of the run's length (and `SEPARATE` × R) away, so that a vertex hidden
     /// between members cannot tilt the line by more than the tangency tolerance over SPREAD.
     fn determines_line(&self, run: &[usize], nu: f64) -> bool {
+        // Every rule below needs three members, except a condensed tangent with one more.
+        if run.len() < 3 && run.iter().all(|&m| self.e[m].tn.is_empty()) {
+            return false;
+        }
         let (d, un) = (self.trig.w(nu), self.trig.u(nu));
         let mut ts = self.ts_buf.borrow_mut();
         ts.clear();
