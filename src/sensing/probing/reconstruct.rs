@@ -72,7 +72,8 @@ pub struct FigureState {
     pub query: Vec<(Point, bool)>,
     /// ∂R, the boundary of the neighbour-infeasible region (§II.D–E), as polylines: each
     /// entry's piece of ∂S(i) from the corner with its predecessor to the corner with its
-    /// successor. Where ∂R runs along ∂D between two pieces, it is D's circle.
+    /// successor, and each run of consecutive confirmed edges as one polyline through its
+    /// points. Where ∂R runs along ∂D between two pieces, it is D's circle.
     pub region: Vec<Vec<Point>>,
     /// How many probes had been taken when the figure was taken.
     pub after_probes: usize,
@@ -2176,6 +2177,8 @@ impl Run<'_> {
             return f;
         };
         let mut i = start;
+        // Whether the last polyline of `region` is a run of confirmed edges ending at entry i.
+        let mut on_edges = false;
         for _ in 0..self.len {
             let en = &self.e[i];
             match en.lines {
@@ -2200,10 +2203,19 @@ impl Run<'_> {
             if self.len >= 2 {
                 if let Some(piece) = self.region_piece(i) {
                     f.region.push(piece);
+                    on_edges = false;
                 }
-                // A confirmed edge: ∂R runs along it between the two points.
+                // A confirmed edge: ∂R runs along it between the two points. Consecutive
+                // edges make one polyline.
                 if en.joined.is_some() {
-                    f.region.push(vec![en.c, self.e[self.next(i)].c]);
+                    let to = self.e[self.next(i)].c;
+                    match f.region.last_mut() {
+                        Some(line) if on_edges => line.push(to),
+                        _ => f.region.push(vec![en.c, to]),
+                    }
+                    on_edges = true;
+                } else {
+                    on_edges = false;
                 }
             }
             i = self.next(i);
