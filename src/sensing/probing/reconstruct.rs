@@ -2021,10 +2021,12 @@ impl Run<'_> {
             .collect();
         // The line of the run from break a to break b (ring positions), from the chord of its
         // two vertices (the stored fit if they are too close to fix its direction).
-        let fit = |a: usize, b: usize| -> (f64, f64) {
+        // (ν, h, u(ν)).
+        let fit = |a: usize, b: usize| -> (f64, f64, Vector) {
             let (p, q) = (self.e[ring[a]].c, self.e[ring[b]].c);
             if (q - p).norm() < CHORD_MIN * self.disk.radius {
-                return line_of((b + m - 1) % m);
+                let (nu, h) = line_of((b + m - 1) % m);
+                return (nu, h, self.trig.u(nu));
             }
             let nu = ang(q - p) - PI / 2.0;
             let un = self.trig.u(nu);
@@ -2056,18 +2058,19 @@ impl Run<'_> {
                 if o2 > o1 && l >= CHORD_MIN * self.disk.radius && ((rb - ra) / l).abs() < 1.0 {
                     let nt = tangent_normal(d, rb - ra);
                     if turn(nt, nu).abs() <= REFIT {
-                        return (nt, self.trig.u(nt).dot(&pa.coords) - ra);
+                        let ut = self.trig.u(nt);
+                        return (nt, ut.dot(&pa.coords) - ra, ut);
                     }
                 }
             }
-            (nu, h)
+            (nu, h, un)
         };
         loop {
             let nb = breaks.len();
             if nb < 3 {
                 return Err(self.bad(format!("only {nb} vertices were confirmed")));
             }
-            let lines: Vec<(f64, f64)> = (0..nb)
+            let lines: Vec<(f64, f64, Vector)> = (0..nb)
                 .map(|t| fit(breaks[t], breaks[(t + 1) % nb]))
                 .collect();
             // Drop the break of the flattest turn below MERGE_TURN, then refit.
@@ -2081,12 +2084,11 @@ impl Run<'_> {
             }
             let mut vs = Vec::with_capacity(nb);
             for t in 0..nb {
-                let (n1, h1) = lines[(t + nb - 1) % nb];
-                let (n2, h2) = lines[t];
+                let (n1, h1, a) = lines[(t + nb - 1) % nb];
+                let (n2, h2, b) = lines[t];
                 if turn(n1, n2) < 0.0 {
                     return Err(self.bad("the confirmed edges turn the wrong way"));
                 }
-                let (a, b) = (self.trig.u(n1), self.trig.u(n2));
                 let det = a.x * b.y - a.y * b.x;
                 let c = self.e[ring[breaks[t]]].c;
                 let mut v = c;
