@@ -1118,13 +1118,14 @@ impl Run<'_> {
     }
 
     /// [`Self::corner_from_chains`], from the cache while chain(i), chain(next(i)) and smin are
-    /// those it was computed from.
-    fn corner_from(&self, i: usize, smin: f64) -> Result<Corner, ProbingError> {
+    /// those it was computed from; `gi` is chain(i)'s generation. Returns the corner and the
+    /// generation of chain(next(i)), which the corner after it starts from.
+    fn corner_from(&self, i: usize, gi: u64, smin: f64) -> Result<(Corner, u64), ProbingError> {
         let k = self.next(i);
-        let (gi, gk) = (self.generation(i)?, self.generation(k)?);
+        let gk = self.generation(k)?;
         if let Some(Some(m)) = self.corners.borrow().get(i) {
             if m.smin == smin.to_bits() && m.gi == gi && m.gk == gk {
-                return Ok(m.corner);
+                return Ok((m.corner, gk));
             }
         }
         let corner = self.corner_from_chains(&self.memo_chain(i), &self.memo_chain(k), smin)?;
@@ -1138,7 +1139,7 @@ impl Run<'_> {
                 corner,
             },
         );
-        Ok(corner)
+        Ok((corner, gk))
     }
 
     /// The corner of ∂R between chains ci and ck = chain(next(i)) at or after smin on ci.
@@ -1182,10 +1183,9 @@ impl Run<'_> {
         }
     }
 
-    /// The arc length at which chain(i) first enters D, from the memo while chain(i) is of the
-    /// generation it was computed for.
-    fn enters_d(&self, i: usize) -> Result<f64, ProbingError> {
-        let generation = self.generation(i)?;
+    /// The arc length at which chain(i), of the given generation, first enters D, from the
+    /// memo while chain(i) is of the generation it was computed for.
+    fn enters_d(&self, i: usize, generation: u64) -> Result<f64, ProbingError> {
         if let Some(Some((g, s))) = self.d_entries.borrow().get(i) {
             if *g == generation {
                 return Ok(*s);
@@ -1199,20 +1199,23 @@ impl Run<'_> {
         Ok(s)
     }
 
-    /// Where chain(i) starts on ∂R: where chain(prev(i)) enters S(i).
-    fn start_on(&self, i: usize, depth: u32) -> Result<f64, ProbingError> {
+    /// Where chain(i) starts on ∂R: where chain(prev(i)) enters S(i); and chain(i)'s
+    /// generation.
+    fn start_on(&self, i: usize, depth: u32) -> Result<(f64, u64), ProbingError> {
         let p = self.prev(i);
-        let smin = if depth == 0 {
-            self.enters_d(p)?
+        let (smin, gp) = if depth == 0 {
+            let gp = self.generation(p)?;
+            (self.enters_d(p, gp)?, gp)
         } else {
             self.start_on(p, depth - 1)?
         };
-        Ok(self.corner_from(p, smin)?.sk())
+        let (c, gi) = self.corner_from(p, gp, smin)?;
+        Ok((c.sk(), gi))
     }
 
     fn corner(&self, i: usize) -> Result<Corner, ProbingError> {
-        let s = self.start_on(i, 1)?;
-        self.corner_from(i, s)
+        let (s, gi) = self.start_on(i, 1)?;
+        Ok(self.corner_from(i, gi, s)?.0)
     }
 
     /// The probe point of a corner and the direction into R to push it.
