@@ -473,7 +473,7 @@ const MEMO_MAX_BITS: u32 = 10;
 
 fn tangent_memo(bits: u32) -> Box<[std::cell::Cell<TangentMemo>]> {
     (0..1usize << bits)
-        .map(|_| std::cell::Cell::new((NIL, NIL, [0; 6], 0.0)))
+        .map(|_| std::cell::Cell::new((NIL, NIL, [0; 6], 0.0, Vector::zeros())))
         .collect()
 }
 
@@ -524,7 +524,7 @@ fn same_bits<const N: usize>(a: &[u64; N], b: &[u64; N]) -> bool {
 
 /// A common-tangent normal as last computed: the pair (j, k), the bits of their centres and
 /// radii, and the normal.
-type TangentMemo = (usize, usize, [u64; 6], f64);
+type TangentMemo = (usize, usize, [u64; 6], f64, Vector);
 
 /// A corner as last computed, with what it was computed from: the generations of the two
 /// chains ([`Run::generation`]) and the bits of smin.
@@ -907,17 +907,17 @@ impl Run<'_> {
 
     // ---------------------------------------------------------------- geometry of ∂R
 
-    /// The normal of the common tangent of entries j and k (the line leaving j for k), from
-    /// the memo while both have the centres and radii it was computed from.
-    fn tnorm(&self, j: usize, k: usize) -> Result<f64, ProbingError> {
+    /// The normal ν of the common tangent of entries j and k (the line leaving j for k) and its
+    /// unit vector u(ν), from the memo while both have the centres and radii it was computed from.
+    fn tnorm(&self, j: usize, k: usize) -> Result<(f64, Vector), ProbingError> {
         let (a, b) = (&self.e[j], &self.e[k]);
         let key = [a.c.x, a.c.y, a.r, b.c.x, b.c.y, b.r].map(f64::to_bits);
         let h = (j as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15) ^ (k as u64);
         let shift = 64 - self.tangents.len().trailing_zeros();
         let slot = &self.tangents[(h.wrapping_mul(0xC2B2_AE3D_27D4_EB4F) >> shift) as usize];
-        let (sj, sk, skey, nu) = slot.get();
+        let (sj, sk, skey, nu, un) = slot.get();
         if sj == j && sk == k && same_bits(&skey, &key) {
-            return Ok(nu);
+            return Ok((nu, un));
         }
         let d = b.c - a.c;
         let l = d.norm();
@@ -928,8 +928,9 @@ impl Run<'_> {
             return Err(self.bad("a probe disk holds another without touching it"));
         }
         let nu = tangent_normal(d, b.r - a.r);
-        slot.set((j, k, key, nu));
-        Ok(nu)
+        let un = self.trig.u(nu);
+        slot.set((j, k, key, nu, un));
+        Ok((nu, un))
     }
 
     /// What chain(i) is computed from: i's centre and radius and, for a point with supporting
@@ -1012,13 +1013,12 @@ impl Run<'_> {
                 full: turn(lo, hi).abs() <= 1e-12,
             });
         }
-        let nin = self.tnorm(i, en.next)?;
-        let nout = self.tnorm(en.prev, i)?;
+        let (nin, ui) = self.tnorm(i, en.next)?;
+        let (nout, uo) = self.tnorm(en.prev, i)?;
         let mut span = wrap_tau(nin - nout);
         if span > TAU - 1e-6 {
             span -= TAU;
         }
-        let (ui, uo) = (self.trig.u(nin), self.trig.u(nout));
         Ok(Chain {
             c: en.c,
             r: en.r,
@@ -1574,8 +1574,8 @@ impl Run<'_> {
     ) -> Result<bool, ProbingError> {
         // (ν, h, u(ν)): each normal's sine and cosine are taken once.
         let mut cands = arrayvec::ArrayVec::<_, 3>::new();
-        if let Ok(nu) = self.tnorm(j, k) {
-            let (en, un) = (&self.e[j], self.trig.u(nu));
+        if let Ok((nu, un)) = self.tnorm(j, k) {
+            let en = &self.e[j];
             cands.push((nu, un.dot(&en.c.coords) - en.r, un));
         }
         if let Some((_, hi)) = self.e[j].lines {
@@ -1637,11 +1637,11 @@ impl Run<'_> {
             // Refit through the extreme members, where the line is best determined.
             let (f, l) = (run[0], run[run.len() - 1]);
             let (mut nu, mut h) = (nu, h);
-            if let Ok(nu2) = self.tnorm(f, l) {
+            if let Ok((nu2, u2)) = self.tnorm(f, l) {
                 if turn(nu, nu2).abs() <= REFIT {
                     let en = &self.e[f];
                     nu = nu2;
-                    h = self.trig.u(nu2).dot(&en.c.coords) - en.r;
+                    h = u2.dot(&en.c.coords) - en.r;
                 }
             }
             if self.debug {
