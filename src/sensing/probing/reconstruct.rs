@@ -1128,7 +1128,15 @@ impl Run<'_> {
                 return Ok((m.corner, gk));
             }
         }
-        let corner = self.corner_from_chains(&self.memo_chain(i), &self.memo_chain(k), smin)?;
+        let corner = {
+            // Read in place: nothing below computes a chain.
+            let chains = self.chains.borrow();
+            let of = |x: usize| match chains.get(x) {
+                Some(Some((_, ch, _))) => ch,
+                _ => unreachable!("generation() stores chain({x}) before it is read"),
+            };
+            self.corner_from_chains(of(i), of(k), smin)?
+        };
         self.remember(
             &self.corners,
             i,
@@ -1149,9 +1157,8 @@ impl Run<'_> {
         ck: &Chain,
         smin: f64,
     ) -> Result<Corner, ProbingError> {
-        let (ci, ck) = (*ci, *ck);
-        let meet = self.enter_s(&ci, &ck, smin);
-        let exit = self.cross_d(&ci, smin, true);
+        let meet = self.enter_s(ci, ck, smin);
+        let exit = self.cross_d(ci, smin, true);
         match (meet, exit) {
             (Some(m), e) if e.is_none_or(|e| m.0 <= e.0) => {
                 let (_, ni) = ci.at(m.0);
@@ -1171,7 +1178,7 @@ impl Run<'_> {
             }
             (_, Some((s, x))) => {
                 let (sk, _) = self
-                    .cross_d(&ck, f64::NEG_INFINITY, false)
+                    .cross_d(ck, f64::NEG_INFINITY, false)
                     .ok_or_else(|| self.bad("a chain never enters D"))?;
                 Ok(Corner::Gap {
                     exit: x,
