@@ -216,13 +216,13 @@ pub fn reconstruct_traced(
     }
     // The ring gains at most one entry a probe (and one a vertex placed without a probe):
     // reserve for the budget, up to 4096 entries, so that the ring and its memos do not grow
-    // by copying in a run of a few thousand probes.
-    // Reserved pages that are never touched cost nothing.
+    // by copying in a run of a few thousand probes; the list of probes likewise, up to the
+    // budget. Reserved pages that are never touched cost nothing.
     let cap = opts.max_probes.saturating_mul(2).min(1 << 12);
     let scratch = Scratch::take(cap);
     let mut run = Run {
         oracle,
-        probes: Vec::with_capacity(cap / 2),
+        probes: Vec::with_capacity(cap.min(opts.max_probes)),
         disk,
         tol: opts.tolerances.scaled(disk.radius),
         budget: opts.max_probes,
