@@ -334,6 +334,14 @@ impl Drop for Run<'_> {
 }
 
 const NIL: usize = usize::MAX;
+
+/// chain(i) in the chain memo, once [`Run::generation`] has made it current.
+fn chain_in(memo: &[Option<(ChainKey, Chain, u64)>], i: usize) -> &Chain {
+    match memo.get(i) {
+        Some(Some((_, ch, _))) => ch,
+        _ => unreachable!("generation() stores chain({i}) before it is read"),
+    }
+}
 /// Where a chain meets a line or a circle: at most two points on each of its three pieces.
 type Hits<T> = arrayvec::ArrayVec<T, 6>;
 /// Entries to revisit after a change.
@@ -991,10 +999,7 @@ impl Run<'_> {
 
     /// chain(i) from the memo, right after [`Self::generation`] made it current.
     fn memo_chain(&self, i: usize) -> Chain {
-        match self.chains.borrow().get(i) {
-            Some(Some((_, ch, _))) => *ch,
-            _ => unreachable!("generation() stores chain({i}) before it is read"),
-        }
+        *chain_in(&self.chains.borrow(), i)
     }
 
     fn chain_uncached(&self, i: usize) -> Result<Chain, ProbingError> {
@@ -1131,11 +1136,7 @@ impl Run<'_> {
         let corner = {
             // Read in place: nothing below computes a chain.
             let chains = self.chains.borrow();
-            let of = |x: usize| match chains.get(x) {
-                Some(Some((_, ch, _))) => ch,
-                _ => unreachable!("generation() stores chain({x}) before it is read"),
-            };
-            self.corner_from_chains(of(i), of(k), smin)?
+            self.corner_from_chains(chain_in(&chains, i), chain_in(&chains, k), smin)?
         };
         self.remember(
             &self.corners,
