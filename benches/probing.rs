@@ -10,7 +10,7 @@ use criterion::{criterion_group, criterion_main, Criterion};
 use std::hint::black_box;
 use tabletop::geometry::{Point, Polygon};
 use tabletop::sensing::probing::{
-    reconstruct, Disk, PolygonOracle, ProbeOptions, ProbeOracle, RecordingOracle,
+    reconstruct, Disk, PolygonOracle, ProbeOptions, RecordingOracle, ReplayOracle,
 };
 
 fn regular(n: usize) -> Polygon {
@@ -21,21 +21,6 @@ fn regular(n: usize) -> Polygon {
         })
         .collect();
     Polygon::new(pts).expect("regular polygon")
-}
-
-/// Returns recorded readings in order (the run is deterministic, so it asks for the same
-/// points again).
-struct Replay {
-    readings: Vec<f64>,
-    next: usize,
-}
-
-impl ProbeOracle for Replay {
-    fn probe(&mut self, _x: Point) -> f64 {
-        let r = self.readings[self.next];
-        self.next += 1;
-        r
-    }
 }
 
 fn bench(c: &mut Criterion) {
@@ -61,7 +46,14 @@ fn bench(c: &mut Criterion) {
                 Err(e) => format!("failed: {e}"),
             }
         );
-        let readings: Vec<f64> = rec.records.iter().map(|p| p.reading).collect();
+        let records = rec.records;
+        // The replay must be the same run, or "algorithm alone" would time an early stop.
+        let replayed = reconstruct(&mut ReplayOracle::new(&records), disk, &quiet);
+        assert_eq!(
+            replayed.as_ref().map(|r| r.count()).ok(),
+            outcome.as_ref().map(|r| r.count()).ok(),
+            "the replay of the {n}-gon diverged: {replayed:?}"
+        );
         c.bench_function(&format!("reconstruct {n}-gon, polygon oracle"), |b| {
             b.iter(|| {
                 let mut o = PolygonOracle::new(poly.clone());
@@ -79,10 +71,7 @@ fn bench(c: &mut Criterion) {
         );
         c.bench_function(&format!("reconstruct {n}-gon, algorithm alone"), |b| {
             b.iter(|| {
-                let mut o = Replay {
-                    readings: readings.clone(),
-                    next: 0,
-                };
+                let mut o = ReplayOracle::new(&records);
                 black_box(reconstruct(&mut o, disk, &quiet).map(|r| r.count()).ok())
             })
         });

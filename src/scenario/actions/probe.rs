@@ -18,7 +18,7 @@ use crate::log::{self, Disc, Label, Level, LogError, Polyline, Rgba, SceneEntity
 use crate::sensing::probing::{
     acute_angles, probe_bound, reconstruct, reconstruct_traced, vertex_mismatch, Disk, FigureState,
     NoisyOracle, ProbeOptions, ProbeOracle, ProbeRecord, Reconstruction, RecordingOracle,
-    Tolerances,
+    ReplayOracle, Tolerances,
 };
 use crate::sensing::scene::SceneProbe;
 use rand::Rng;
@@ -72,25 +72,6 @@ const REGION: Rgba = Rgba::rgb(0.90, 0.49, 0.13);
 const QUERY: Rgba = Rgba::rgb(0.15, 0.68, 0.38);
 /// cp-disks: open ones, condensed ones and their supporting lines.
 const CP_DISK: Rgba = Rgba::new(0.0, 0.0, 0.0, 0.8);
-
-/// Replays a run's recorded readings, to take its figure part of the way through. A probe
-/// placed anywhere but where the recorded run placed it reads NaN, which stops the replay with
-/// a typed error.
-struct Replayed<'a> {
-    records: &'a [ProbeRecord],
-    next: usize,
-}
-
-impl ProbeOracle for Replayed<'_> {
-    fn probe(&mut self, x: Point) -> f64 {
-        let reading = match self.records.get(self.next) {
-            Some(r) if r.point == x => r.reading,
-            _ => f64::NAN,
-        };
-        self.next += 1;
-        reading
-    }
-}
 
 /// The Fig. 1 entity: `figure`'s cp-disks, ∂R and query points.
 fn figure_entity(probe: &str, figure: &FigureState, size: f64) -> SceneEntity {
@@ -318,11 +299,7 @@ impl Runner<'_> {
                     figure_at: Some((r.count() / 3).max(2)),
                     ..opts
                 };
-                let mut replay = Replayed {
-                    records: &records,
-                    next: 0,
-                };
-                reconstruct(&mut replay, disk, &third)
+                reconstruct(&mut ReplayOracle::new(&records), disk, &third)
                     .ok()
                     .map(|m| m.figure)
             }

@@ -21,7 +21,9 @@ pub use error::ProbingError;
 pub use families::{identify_case, Family, IdentifyCase};
 pub use identify::{identify, Identification};
 pub use options::{ProbeOptions, Strategy, Tolerances};
-pub use oracle::{NoisyOracle, PolygonOracle, ProbeOracle, ProbeRecord, RecordingOracle};
+pub use oracle::{
+    NoisyOracle, PolygonOracle, ProbeOracle, ProbeRecord, RecordingOracle, ReplayOracle,
+};
 pub(crate) use reconstruct::vertex_mismatch;
 pub use reconstruct::{
     acute_angles, probe_bound, reconstruct, reconstruct_traced, Failure, FigureState,

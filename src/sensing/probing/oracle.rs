@@ -9,7 +9,7 @@ use rand_chacha::ChaCha8Rng;
 /// the nearest object boundary, or −1 when `x` is inside an object.
 ///
 /// Implemented by [`PolygonOracle`] (exact, from a polygon's edges), by the live simulator's probe
-/// sensor, and by the wrappers [`RecordingOracle`] and [`NoisyOracle`].
+/// sensor, by the wrappers [`RecordingOracle`] and [`NoisyOracle`], and by [`ReplayOracle`].
 pub trait ProbeOracle {
     /// f_P(x): distance to the nearest boundary, or −1 inside.
     fn probe(&mut self, x: Point) -> f64;
@@ -107,6 +107,52 @@ impl<O: ProbeOracle> ProbeOracle for RecordingOracle<O> {
             reading: r,
         });
         r
+    }
+}
+
+/// Replays a recorded run's readings in order: the i-th probe reads what the i-th recorded probe
+/// read if it is placed at the recorded point, NaN otherwise (which
+/// [`super::reconstruct`] stops on as a bad reading). Algorithm 1 is deterministic, so a run
+/// with the same disk and options asks for the same points again: a replay times the algorithm
+/// without the oracle's O(n) readings, or takes a run's figure part of the way through.
+///
+/// ```
+/// use tabletop::geometry::{pt, Polygon};
+/// use tabletop::sensing::probing::{
+///     reconstruct, Disk, PolygonOracle, ProbeOptions, RecordingOracle, ReplayOracle,
+/// };
+/// let tri = Polygon::new(vec![pt(0.0, 0.0), pt(2.0, 0.0), pt(0.5, 1.5)]).unwrap();
+/// let disk = Disk::new(pt(0.8, 0.5), 3.0).unwrap();
+/// let opts = ProbeOptions::default();
+/// let mut rec = RecordingOracle::new(PolygonOracle::new(tri));
+/// let first = reconstruct(&mut rec, disk, &opts).unwrap();
+/// let again = reconstruct(&mut ReplayOracle::new(&rec.records), disk, &opts).unwrap();
+/// assert_eq!(again.vertices, first.vertices);
+/// // Another start asks for other points, which the replay cannot answer.
+/// let moved = ProbeOptions { start_angle: 1.0, ..opts };
+/// assert!(reconstruct(&mut ReplayOracle::new(&rec.records), disk, &moved).is_err());
+/// ```
+#[derive(Debug)]
+pub struct ReplayOracle<'a> {
+    records: &'a [ProbeRecord],
+    next: usize,
+}
+
+impl<'a> ReplayOracle<'a> {
+    /// Replays `records` from the first.
+    pub fn new(records: &'a [ProbeRecord]) -> Self {
+        ReplayOracle { records, next: 0 }
+    }
+}
+
+impl ProbeOracle for ReplayOracle<'_> {
+    fn probe(&mut self, x: Point) -> f64 {
+        let reading = match self.records.get(self.next) {
+            Some(r) if r.point == x => r.reading,
+            _ => f64::NAN,
+        };
+        self.next += 1;
+        reading
     }
 }
 

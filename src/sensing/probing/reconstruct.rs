@@ -342,6 +342,7 @@ fn chain_in(memo: &[Option<(ChainKey, Chain, u64)>], i: usize) -> &Chain {
         _ => unreachable!("generation() stores chain({i}) before it is read"),
     }
 }
+
 /// Where a chain meets a line or a circle: at most two points on each of its three pieces.
 type Hits<T> = arrayvec::ArrayVec<T, 6>;
 /// Entries to revisit after a change.
