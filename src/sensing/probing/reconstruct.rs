@@ -2239,14 +2239,14 @@ impl Run<'_> {
 
     /// Entry k's piece of ∂R: chain(k) from where chain(prev k) enters S(k) to where chain(k)
     /// enters S(next k) or leaves D, sampled along its arc. A link on a confirmed edge ends the
-    /// piece at the entry itself (the edge is drawn as a segment).
+    /// piece at the entry itself (`figure` draws confirmed edges as polylines of their points).
     fn region_piece(&self, k: usize) -> Option<Vec<Point>> {
         if self.e[k].is_point()
             && self.e[k].joined.is_some()
             && self.e[self.prev(k)].joined.is_some()
         {
             // A point between two confirmed edges (every entry, at the end): its chain has no
-            // arc, and the edges are drawn as segments.
+            // arc, and the edges on either side are drawn by `figure`.
             return None;
         }
         let ch = self.chain(k).ok()?;
