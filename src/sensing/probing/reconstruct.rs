@@ -132,8 +132,8 @@ pub(crate) fn vertex_mismatch(a: &[Point], b: &[Point]) -> f64 {
 ///   by two lines and one p-disk (§II.F), is placed without a probe;
 /// - after every probe condenses it with its two neighbours in X, and confirms contacts,
 ///   vertices and edges from the entries next to it (§II.F): a line tangent to three p-disks is
-///   an edge, a disk tangent to a confirmed line touches P there, a point of ∂P with two
-///   supporting lines is a vertex.
+///   an edge, a disk tangent to a confirmed line touches P there, three p-disks through one
+///   point of ∂R make it a vertex, a point of ∂P with two supporting lines is a vertex.
 ///
 /// Each probe's choice and update touches O(1) entries, so a run is O(n) after Phase 1; the
 /// Phase 1 query stack is amortised O(1).
@@ -439,6 +439,8 @@ struct Entry {
     /// so the same test would find the same.
     no_condense: u64,
     no_line: u64,
+    /// Likewise for [`Run::pinch`] of this entry.
+    no_pinch: u64,
 }
 
 impl Entry {
@@ -457,6 +459,7 @@ impl Entry {
             alive: true,
             no_condense: 0,
             no_line: 0,
+            no_pinch: 0,
         }
     }
 
@@ -1390,6 +1393,73 @@ impl Run<'_> {
         }
     }
 
+    /// Three p-disks through one point (§II.F, the first way to confirm a vertex): where
+    /// chain(prev i) enters C(i) at the point where chain(i) enters S(next i), both crossing
+    /// C(i) there, the feasible arc ζ(i) ∩ ∂R is that point alone, so disk i touches P there
+    /// and three circles pass through it. Disk i becomes that point of ∂P; settling it then
+    /// condenses both neighbours into it, and their two tangents make it a vertex. Only in a
+    /// ring of five or more, so that three entries remain (docs/probing.md, Decisions).
+    /// Returns the entries to revisit if it did.
+    fn pinch(&mut self, i: usize) -> Result<Option<Revisit>, ProbingError> {
+        let (p, n) = (self.prev(i), self.next(i));
+        if self.len < 5 || self.e[i].r == 0.0 || self.e[p].r == 0.0 || self.e[n].r == 0.0 {
+            return Ok(None);
+        }
+        // Without a point of C(p) ∩ C(i) on C(n) there is no such corner; this is cheap, the
+        // corners are not.
+        let (cn, rn) = (self.e[n].c, self.e[n].r);
+        if !circle_circle(self.e[p].c, self.e[p].r, self.e[i].c, self.e[i].r)
+            .iter()
+            .any(|x| ((x - cn).norm() - rn).abs() <= self.tol.zero)
+        {
+            return Ok(None);
+        }
+        // A corner that cannot be computed proves nothing here; the phases report it.
+        let (Ok(before), Ok(after)) = (self.corner(p), self.corner(i)) else {
+            return Ok(None);
+        };
+        let (
+            Corner::Meet {
+                x: x0,
+                on_i: Piece::Arc(np),
+                on_k: Piece::Arc(a0),
+                ..
+            },
+            Corner::Meet {
+                x: x1,
+                on_i: Piece::Arc(a1),
+                on_k: Piece::Arc(nn),
+                ..
+            },
+        ) = (before, after)
+        else {
+            return Ok(None);
+        };
+        if (x0 - x1).norm() > self.tol.zero
+            || turn(np, a0).abs() <= SAME_NORMAL
+            || turn(a1, nn).abs() <= SAME_NORMAL
+        {
+            return Ok(None);
+        }
+        let x = x0 + (x1 - x0) * 0.5;
+        let nu = ang(self.e[i].c - x);
+        let reliable = self.reliable_tangent(self.e[i].r);
+        let en = &mut self.e[i];
+        en.src = Some((en.c, en.r));
+        en.c = x;
+        en.r = 0.0;
+        en.tn.clear();
+        if reliable {
+            en.tn.push(nu);
+        }
+        en.lines = None;
+        self.add_normal(i, nu);
+        if self.debug {
+            eprintln!("three p-disks through ({:.12}, {:.12})", x.x, x.y);
+        }
+        Ok(Some([i, p, n].into()))
+    }
+
     /// Whether one of the points j and k = next(j) is a tangent point placed past the other, a
     /// measured point of ∂P: a disk that touches P at the vertex ending a confirmed edge is
     /// within the tangency tolerance τ of the edge's line, but its point of tangency with the
@@ -1712,6 +1782,21 @@ impl Run<'_> {
                     break;
                 }
                 self.e[a].no_condense = self.epoch;
+            }
+            if let Some(v) = did {
+                self.epoch += 1;
+                work.extend(v);
+                continue;
+            }
+            for j in [p, i, n] {
+                if self.e[j].no_pinch == self.epoch {
+                    continue;
+                }
+                if let Some(v) = self.pinch(j)? {
+                    did = Some(v);
+                    break;
+                }
+                self.e[j].no_pinch = self.epoch;
             }
             if let Some(v) = did {
                 self.epoch += 1;

@@ -87,6 +87,43 @@ fn reconstructs_a_square_and_a_triangle() {
     check_one(&tri, Disk::new(pt(0.8, 0.5), 3.0).unwrap(), 1.0).unwrap();
 }
 
+/// §II.F's first way to confirm a vertex: three p-disks pass through it. In this thin triangle
+/// (seen in the 10 000-polygon test) Phase 1's exits through ∂D put three disks through each
+/// acute vertex; each is then a vertex without a probe at it, and Lemma IV.3 holds: at most
+/// three p-disks touch an acute vertex, two any other. The p-disks touching a vertex are
+/// counted from the true polygon: a probe whose reading is its distance to v touches P at v.
+/// (Without the rule the walk crept up to v₀ and probed it: five disks at v₀, 15 probes
+/// against a bound of 14.5.)
+#[test]
+fn three_disks_through_a_vertex_confirm_it() {
+    let tri = Polygon::new(vec![
+        pt(5.853380255803906, 0.1597348689906244),
+        pt(6.239592080997233, 0.501801167480082),
+        pt(6.404783763297135, 1.006835212717789),
+    ])
+    .unwrap();
+    let disk = Disk::new(
+        pt(6.165918700032758, 0.5561237497294985),
+        0.8851428652375184,
+    )
+    .unwrap();
+    let r = check_one(&tri, disk, 4.121662162786788).unwrap();
+    let vs = tri.vertices();
+    for (i, &v) in vs.iter().enumerate() {
+        let touching = r
+            .probes
+            .iter()
+            .filter(|p| ((p.point - v).norm() - p.reading).abs() <= 1e-9)
+            .count();
+        let acute = (vs[(i + 2) % 3] - v).dot(&(vs[(i + 1) % 3] - v)) > 0.0;
+        let most = if acute { 3 } else { 2 };
+        assert!(
+            touching <= most,
+            "vertex {i} is touched by {touching} p-disks (acute: {acute})"
+        );
+    }
+}
+
 /// The baseline strategy (Phase 1's choice to the end, no walk) determines the same polygons,
 /// with the same updates and confirmations.
 #[test]
