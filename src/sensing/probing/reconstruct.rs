@@ -1393,25 +1393,50 @@ impl Run<'_> {
         }
     }
 
-    /// Three p-disks through one point (§II.F, the first way to confirm a vertex): where
-    /// chain(prev i) enters C(i) at the point where chain(i) enters S(next i), both crossing
-    /// C(i) there, the feasible arc ζ(i) ∩ ∂R is that point alone, so disk i touches P there
-    /// and three circles pass through it. Disk i becomes that point of ∂P; settling it then
-    /// condenses both neighbours into it, and their two tangents make it a vertex. Only in a
+    /// Three p-disks through one point, or a line of ∂R and two p-disks, or two lines and one
+    /// p-disk (§II.F, rules 1, 3 and 4 to confirm a vertex): where chain(prev i) enters C(i)
+    /// at the point where chain(i) enters S(next i), both crossing C(i) there, the feasible
+    /// arc ζ(i) ∩ ∂R is that point alone, so disk i touches P there. A neighbour takes part
+    /// by its circle if it is a disk, by its supporting line if it is a point (its leaving
+    /// line for prev(i), its arriving line for next(i)). Disk i becomes that point of ∂P, with
+    /// its own tangent and the neighbours' lines as supporting lines; settling it condenses
+    /// neighbouring disks into it, and the two outermost normals make it a vertex. Only in a
     /// ring of five or more, so that three entries remain (docs/probing.md, Decisions).
     /// Returns the entries to revisit if it did.
     fn pinch(&mut self, i: usize) -> Result<Option<Revisit>, ProbingError> {
         let (p, n) = (self.prev(i), self.next(i));
-        if self.len < 5 || self.e[i].r == 0.0 || self.e[p].r == 0.0 || self.e[n].r == 0.0 {
+        if self.len < 5 || self.e[i].r == 0.0 {
             return Ok(None);
         }
-        // Without a point of C(p) ∩ C(i) on C(n) there is no such corner; this is cheap, the
-        // corners are not.
+        // A neighbour that is a point takes part by its supporting line (rules 3 and 4).
+        let lined = |j: usize| self.e[j].r == 0.0 && self.e[j].lines.is_some();
+        let (pl, nl) = (lined(p), lined(n));
+        if (self.e[p].r == 0.0 && !pl) || (self.e[n].r == 0.0 && !nl) {
+            return Ok(None);
+        }
+        // Without a point where p's circle or leaving line meets C(i) on n's circle or arriving
+        // line there is no such corner; this is cheap, the corners are not.
+        let (ci, ri) = (self.e[i].c, self.e[i].r);
+        let meets: arrayvec::ArrayVec<Point, 2> = match self.e[p].lines {
+            Some((_, hi)) if pl => {
+                let (a, d) = (self.e[p].c, self.trig.w(hi));
+                let m = a - ci;
+                let b = m.dot(&d);
+                let disc = b * b - (m.norm_squared() - ri * ri);
+                if disc < 0.0 {
+                    return Ok(None);
+                }
+                let sq = disc.sqrt();
+                [a + (-b - sq) * d, a + (-b + sq) * d].into()
+            }
+            _ => circle_circle(self.e[p].c, self.e[p].r, ci, ri),
+        };
         let (cn, rn) = (self.e[n].c, self.e[n].r);
-        if !circle_circle(self.e[p].c, self.e[p].r, self.e[i].c, self.e[i].r)
-            .iter()
-            .any(|x| ((x - cn).norm() - rn).abs() <= self.tol.zero)
-        {
+        let on_n = |x: &Point| match self.e[n].lines {
+            Some((lo, _)) if nl => self.trig.u(lo).dot(&(x - cn)).abs() <= self.tol.zero,
+            _ => ((x - cn).norm() - rn).abs() <= self.tol.zero,
+        };
+        if !meets.iter().any(on_n) {
             return Ok(None);
         }
         // A corner that cannot be computed proves nothing here; the phases report it.
@@ -1421,20 +1446,35 @@ impl Run<'_> {
         let (
             Corner::Meet {
                 x: x0,
-                on_i: Piece::Arc(np),
+                on_i: pi,
                 on_k: Piece::Arc(a0),
+                ni: np,
                 ..
             },
             Corner::Meet {
                 x: x1,
                 on_i: Piece::Arc(a1),
-                on_k: Piece::Arc(nn),
+                on_k: pk,
+                nk: nn,
                 ..
             },
         ) = (before, after)
         else {
             return Ok(None);
         };
+        let ok_p = if pl {
+            matches!(pi, Piece::Out)
+        } else {
+            matches!(pi, Piece::Arc(_))
+        };
+        let ok_n = if nl {
+            matches!(pk, Piece::In)
+        } else {
+            matches!(pk, Piece::Arc(_))
+        };
+        if !ok_p || !ok_n {
+            return Ok(None);
+        }
         if (x0 - x1).norm() > self.tol.zero
             || turn(np, a0).abs() <= SAME_NORMAL
             || turn(a1, nn).abs() <= SAME_NORMAL
@@ -1454,8 +1494,20 @@ impl Run<'_> {
         }
         en.lines = None;
         self.add_normal(i, nu);
+        if pl {
+            self.add_normal(i, np);
+        }
+        if nl {
+            self.add_normal(i, nn);
+        }
         if self.debug {
-            eprintln!("three p-disks through ({:.12}, {:.12})", x.x, x.y);
+            eprintln!(
+                "vertex where ζ(#{i}) closes: ({:.12}, {:.12}), lines {pl} {nl}, turns {:e} {:e}",
+                x.x,
+                x.y,
+                turn(np, a0),
+                turn(a1, nn)
+            );
         }
         Ok(Some([i, p, n].into()))
     }
