@@ -340,6 +340,54 @@ fn sense_probe_draws_a_failed_run_where_it_stopped() {
     );
 }
 
+/// The shipped pentagon at its file pose, in the default disk: the run's last vertex is placed
+/// from a confirmed line and two p-disks far from the line's members, which once put it 1.6e-9
+/// inside a probe disk and stopped the run. The answer is checked against the part file's own
+/// vertices.
+#[test]
+fn sense_probe_reconstructs_random_convex_a() {
+    let out = tabletop(&[
+        "sense",
+        "probe",
+        "--part",
+        "worlds/parts.toml#random_convex_a",
+        "--json",
+    ]);
+    assert_exit(&out, 0);
+    let doc = json_of(&out);
+    let truth = [
+        [-29.5, -22.2],
+        [17.0, -19.3],
+        [22.5, -14.5],
+        [16.8, 18.6],
+        [-23.8, 9.7],
+    ];
+    let got: Vec<[f64; 2]> = doc["vertices"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| [v[0].as_f64().unwrap(), v[1].as_f64().unwrap()])
+        .collect();
+    assert_eq!(got.len(), 5, "{got:?}");
+    // 1e-7 of the part's size (its bounding box diagonal, about 67).
+    for t in truth {
+        let near = got
+            .iter()
+            .map(|g| (g[0] - t[0]).hypot(g[1] - t[1]))
+            .fold(f64::INFINITY, f64::min);
+        assert!(
+            near < 1e-7 * 67.0,
+            "vertex {t:?}: nearest answer {near:e} away"
+        );
+    }
+    // n = 5 with two acute angles, at (-29.5, -22.2) and (16.8, 18.6): 3.5n + k + 2 = 21.5.
+    let count = doc["count"].as_u64().unwrap() as f64;
+    assert!(count <= 21.5, "{count} probes");
+    for p in doc["probes"].as_array().unwrap() {
+        assert!(p["reading"].as_f64().unwrap() >= 0.0, "a probe inside: {p}");
+    }
+}
+
 #[test]
 fn sense_probe_draws_the_figure_under_way() {
     let dir = scratch("figure_at");

@@ -349,6 +349,10 @@ type Hits<T> = arrayvec::ArrayVec<T, 6>;
 type Revisit = arrayvec::ArrayVec<usize, 3>;
 /// Two normals closer than this (radians) are one supporting line.
 const SAME_NORMAL: f64 = 1e-7;
+/// A vertex placed from two p-disks and a line is placed where the two circles cross if they
+/// cross at an angle whose sine is at least this; at shallower crossings a circle that passes
+/// the vertex within the point tolerance moves the crossing by that tolerance over the sine.
+const CROSSING_MIN_SIN: f64 = 0.1;
 /// A tangent normal of a condensed disk matches a line's normal within this (radians).
 const TN_MATCH: f64 = 1e-9;
 /// A confirmed line is refitted through its run's extreme members if it turns by at most this.
@@ -1993,7 +1997,26 @@ impl Run<'_> {
                     && self.virtual_vertex_at(k, x) =>
                 {
                     // A line and two p-disks, or two lines and a p-disk, through x: a vertex
-                    // (§II.F), placed without a probe.
+                    // (§II.F), placed without a probe. With two p-disks it is placed where
+                    // their circles cross (if they cross at a fair angle): two readings fix it
+                    // there, while the line may have been run out far past the members that
+                    // determined it.
+                    let k2 = self.next(k);
+                    let x = if self.e[k2].r > 0.0 {
+                        circle_circle(self.e[k].c, self.e[k].r, self.e[k2].c, self.e[k2].r)
+                            .into_iter()
+                            .min_by(|a, b| (a - x).norm().total_cmp(&(b - x).norm()))
+                            .filter(|y| {
+                                let (a, b) = (
+                                    (y - self.e[k].c).normalize(),
+                                    (y - self.e[k2].c).normalize(),
+                                );
+                                cross(&a, &b).abs() >= CROSSING_MIN_SIN
+                            })
+                            .unwrap_or(x)
+                    } else {
+                        x
+                    };
                     let mut en = Entry::disk(x, 0.0);
                     en.vertex = true;
                     let (_, ni) = match c {
