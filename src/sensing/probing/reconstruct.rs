@@ -132,8 +132,9 @@ pub(crate) fn vertex_mismatch(a: &[Point], b: &[Point]) -> f64 {
 ///   by two lines and one p-disk (§II.F), is placed without a probe;
 /// - after every probe condenses it with its two neighbours in X, and confirms contacts,
 ///   vertices and edges from the entries next to it (§II.F): a line tangent to three p-disks is
-///   an edge, a disk tangent to a confirmed line touches P there, three p-disks through one
-///   point of ∂R make it a vertex, a point of ∂P with two supporting lines is a vertex.
+///   an edge, a disk tangent to a confirmed line touches P there, a disk whose feasible arc
+///   has closed to one point (three p-disks, or lines of ∂R and p-disks, through it) touches P
+///   at a vertex there, a point of ∂P with two supporting lines is a vertex.
 ///
 /// Each probe's choice and update touches O(1) entries, so a run is O(n) after Phase 1; the
 /// Phase 1 query stack is amortised O(1).
@@ -1839,20 +1840,15 @@ impl Run<'_> {
                 }
                 self.e[a].no_condense = self.epoch;
             }
-            if let Some(v) = did {
-                self.epoch += 1;
-                work.extend(v);
-                continue;
-            }
+            // Then a feasible arc closed to a point (rules 1, 3 and 4 of §II.F).
             for j in [p, i, n] {
-                if self.e[j].no_pinch == self.epoch {
-                    continue;
-                }
-                if let Some(v) = self.pinch(j)? {
-                    did = Some(v);
+                if did.is_some() {
                     break;
                 }
-                self.e[j].no_pinch = self.epoch;
+                if self.e[j].no_pinch != self.epoch {
+                    did = self.pinch(j)?;
+                    self.e[j].no_pinch = self.epoch;
+                }
             }
             if let Some(v) = did {
                 self.epoch += 1;
