@@ -354,6 +354,10 @@ const SAME_NORMAL: f64 = 1e-7;
 /// cross at an angle whose sine is at least this; at shallower crossings a circle that passes
 /// the vertex within the point tolerance moves the crossing by that tolerance over the sine.
 const CROSSING_MIN_SIN: f64 = 0.1;
+/// A feasible arc is closed when its two ends are computed this fraction of `zero` apart or
+/// less (about 1e-14 of D's radius, rounding): an arc that is merely short leaves the contact
+/// anywhere on it. Measured: 1e-3 of `zero` 285 failures of the 10 000, `zero` itself 298.
+const CLOSED_ARC: f64 = 1e-3;
 /// A tangent normal of a condensed disk matches a line's normal within this (radians).
 const TN_MATCH: f64 = 1e-9;
 /// A confirmed line is refitted through its run's extreme members if it turns by at most this.
@@ -1480,7 +1484,7 @@ impl Run<'_> {
         if !ok_p || !ok_n {
             return Ok(None);
         }
-        if (x0 - x1).norm() > self.tol.zero
+        if (x0 - x1).norm() > CLOSED_ARC * self.tol.zero
             || turn(np, a0).abs() <= SAME_NORMAL
             || turn(a1, nn).abs() <= SAME_NORMAL
         {
