@@ -710,15 +710,13 @@ fn edges_from_disks(disks: &[(Point, f64)], tol: f64) -> Vec<Start> {
                     if k == i || k == j {
                         continue;
                     }
-                    // |t1 + s·u − ce| = re.
-                    let f = t.t1 - ce;
-                    let bq = f.dot(&u);
-                    let disc = bq * bq - (f.norm_squared() - re * re);
-                    if disc < 0.0 {
+                    // |t1 + s·u − ce| = re, the larger s first.
+                    let Some([s_lo, s_hi]) = super::reconstruct::line_circle(t.t1, u, ce, re)
+                    else {
                         continue;
-                    }
-                    for sgn in [1.0, -1.0] {
-                        let v = t.t1 + (-bq + sgn * disc.sqrt()) * u;
+                    };
+                    for s in [s_hi, s_lo] {
+                        let v = t.t1 + s * u;
                         let (sa, sb) = ((t.t1 - v).dot(&u), (t.t2 - v).dot(&u));
                         if sa * sb <= 0.0 {
                             continue;

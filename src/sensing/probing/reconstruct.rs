@@ -632,17 +632,10 @@ impl Chain {
             }
         }
         if self.arclen > 0.0 {
-            // |o + t d − c| = r.
-            let m = o - self.c;
-            let bq = m.dot(&d);
-            let disc = bq * bq - (m.norm_squared() - self.r * self.r);
-            if disc >= 0.0 {
-                let sq = disc.sqrt();
-                for t in [-bq - sq, -bq + sq] {
-                    let x = o + t * d;
-                    if let Some(s) = self.arc_param(x) {
-                        out.push((s, t));
-                    }
+            for t in line_circle(o, d, self.c, self.r).into_iter().flatten() {
+                let x = o + t * d;
+                if let Some(s) = self.arc_param(x) {
+                    out.push((s, t));
                 }
             }
         }
@@ -651,15 +644,9 @@ impl Chain {
     /// Every point where the chain meets the circle (o, rho), as (s, point).
     fn cross_circle(&self, o: Point, rho: f64, out: &mut Hits<(f64, Point)>) {
         let mut line = |p0: Point, dir: Vector, lo: f64, hi: f64, base: f64| {
-            let m = p0 - o;
-            let bq = m.dot(&dir);
-            let disc = bq * bq - (m.norm_squared() - rho * rho);
-            if disc >= 0.0 {
-                let sq = disc.sqrt();
-                for t in [-bq - sq, -bq + sq] {
-                    if t >= lo && t <= hi {
-                        out.push((base + t, p0 + t * dir));
-                    }
+            for t in line_circle(p0, dir, o, rho).into_iter().flatten() {
+                if t >= lo && t <= hi {
+                    out.push((base + t, p0 + t * dir));
                 }
             }
         };
@@ -687,6 +674,19 @@ impl Chain {
             None
         }
     }
+}
+
+/// The parameters t of the points o + t·d (d a unit vector) on the circle (c, r), the smaller
+/// first; none if the line misses the circle.
+pub(super) fn line_circle(o: Point, d: Vector, c: Point, r: f64) -> Option<[f64; 2]> {
+    let m = o - c;
+    let b = m.dot(&d);
+    let disc = b * b - (m.norm_squared() - r * r);
+    if disc < 0.0 {
+        return None;
+    }
+    let sq = disc.sqrt();
+    Some([-b - sq, -b + sq])
 }
 
 /// The intersection points of two circles (none, or two, possibly equal).
@@ -1429,14 +1429,10 @@ impl Run<'_> {
         let meets: arrayvec::ArrayVec<Point, 2> = match self.e[p].lines {
             Some((_, hi)) if pl => {
                 let (a, d) = (self.e[p].c, self.trig.w(hi));
-                let m = a - ci;
-                let b = m.dot(&d);
-                let disc = b * b - (m.norm_squared() - ri * ri);
-                if disc < 0.0 {
+                let Some(ts) = line_circle(a, d, ci, ri) else {
                     return Ok(None);
-                }
-                let sq = disc.sqrt();
-                [a + (-b - sq) * d, a + (-b + sq) * d].into()
+                };
+                ts.map(|t| a + t * d).into()
             }
             _ => circle_circle(self.e[p].c, self.e[p].r, ci, ri),
         };
