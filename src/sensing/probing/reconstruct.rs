@@ -2143,14 +2143,16 @@ impl Run<'_> {
     }
 
     /// Whether x, on the arc of disk k, is also on the circle of next(k) or on the arriving
-    /// line of a point next(k).
+    /// line of a point next(k), to within `zero` (as in [`Run::pinch`]): `point` is far wider
+    /// than the disks probed next to a vertex, whose radii come down to the `point` scale
+    /// there, and took a small disk that touches the edge beside the vertex for one through it.
     fn virtual_vertex_at(&self, k: usize, x: Point) -> bool {
         let k2 = self.next(k);
         let en = &self.e[k2];
         if en.r > 0.0 {
-            ((x - en.c).norm() - en.r).abs() <= self.tol.point
+            ((x - en.c).norm() - en.r).abs() <= self.tol.zero
         } else if let Some((lo, _)) = en.lines {
-            (self.trig.u(lo).dot(&(x - en.c))).abs() <= self.tol.point
+            (self.trig.u(lo).dot(&(x - en.c))).abs() <= self.tol.zero
                 && (x - en.c).norm() > self.tol.point
         } else {
             false
