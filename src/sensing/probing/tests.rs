@@ -124,6 +124,26 @@ fn three_disks_through_a_vertex_confirm_it() {
     }
 }
 
+/// A vertex placed from a line and two p-disks (§II.F, rule 3) needs the second circle through
+/// it to rounding. In this near-flat pentagon (seen in the 10 000-polygon test) a probe next to
+/// the vertex read 1.5e-10 and its circle passed the vertex 5.4e-10 off, within the 1e-9 R point
+/// tolerance: the vertex was moved onto that circle, the next edge's line went through it, and
+/// the next probe landed 5e-10 inside the part. Judged against the true pentagon: every vertex
+/// to 1e-7 of its size, within 3.5n + k + 2, no probe inside.
+#[test]
+fn a_small_disk_beside_a_vertex_does_not_move_it() {
+    let penta = Polygon::new(vec![
+        pt(1.3855478778998487, 2.3317003826928038),
+        pt(1.0697651855879164, 2.0141014578865333),
+        pt(0.754144455511405, 1.6963415791292538),
+        pt(1.621868256816969, 1.2305999808796264),
+        pt(2.4897950919085905, 0.7652368531824092),
+    ])
+    .unwrap();
+    let disk = Disk::new(pt(1.464224173544946, 1.6075960507541254), 3.200087440517319).unwrap();
+    check_one(&penta, disk, 2.3562702093767247).unwrap();
+}
+
 /// The baseline strategy (Phase 1's choice to the end, no walk) determines the same polygons,
 /// with the same updates and confirmations.
 #[test]
