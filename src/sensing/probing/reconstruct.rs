@@ -1290,6 +1290,25 @@ impl Run<'_> {
         }
     }
 
+    /// Makes disk i the point x of ∂P where it touches P, with its tangent there (normal ν,
+    /// pointing to the disk's centre) as a supporting line, counted `copies` times among the
+    /// condensed tangents if the disk is large enough to fix it (`reliable_tangent`).
+    fn make_contact_point(&mut self, i: usize, x: Point, nu: f64, copies: usize) {
+        let reliable = self.reliable_tangent(self.e[i].r);
+        let en = &mut self.e[i];
+        en.src = Some((en.c, en.r));
+        en.c = x;
+        en.r = 0.0;
+        en.tn.clear();
+        if reliable {
+            for _ in 0..copies {
+                en.tn.push(nu);
+            }
+        }
+        en.lines = None;
+        self.add_normal(i, nu);
+    }
+
     /// Whether a disk of radius r through a known point fixes its tangent there well enough to
     /// serve as a supporting line that confirms an edge (the paper's condensed disk, counted
     /// as two p-disks): the point is within `zero` of the circle, so the disk's contact with P
@@ -1383,19 +1402,8 @@ impl Run<'_> {
                 }
                 // C_small ⊂ C_big: both touch P where they touch each other (§II.B).
                 let p = bc + (sc - bc) * (br / l);
-                let nu = ang(bc - p);
-                let tn = if self.reliable_tangent(sr) {
-                    smallvec::smallvec![nu, nu]
-                } else {
-                    smallvec::SmallVec::new()
-                };
-                let en = &mut self.e[small];
-                en.src = Some((en.c, en.r));
-                en.c = p;
-                en.r = 0.0;
-                en.tn = tn;
-                en.lines = None;
-                self.add_normal(small, nu);
+                // Counted as two p-disks (§II.B).
+                self.make_contact_point(small, p, ang(bc - p), 2);
                 self.unlink(big);
                 Ok(Some([small, self.prev(small), self.next(small)].into()))
             }
@@ -1414,13 +1422,13 @@ impl Run<'_> {
     /// Returns the entries to revisit if it did.
     fn pinch(&mut self, i: usize) -> Result<Option<Revisit>, ProbingError> {
         let (p, n) = (self.prev(i), self.next(i));
-        if self.len < 5 || self.e[i].r == 0.0 {
+        if self.len < 5 || self.e[i].is_point() {
             return Ok(None);
         }
         // A neighbour that is a point takes part by its supporting line (rules 3 and 4).
-        let lined = |j: usize| self.e[j].r == 0.0 && self.e[j].lines.is_some();
+        let lined = |j: usize| self.e[j].is_point() && self.e[j].lines.is_some();
         let (pl, nl) = (lined(p), lined(n));
-        if (self.e[p].r == 0.0 && !pl) || (self.e[n].r == 0.0 && !nl) {
+        if (self.e[p].is_point() && !pl) || (self.e[n].is_point() && !nl) {
             return Ok(None);
         }
         // Without a point where p's circle or leaving line meets C(i) on n's circle or arriving
@@ -1487,18 +1495,7 @@ impl Run<'_> {
             return Ok(None);
         }
         let x = x0 + (x1 - x0) * 0.5;
-        let nu = ang(self.e[i].c - x);
-        let reliable = self.reliable_tangent(self.e[i].r);
-        let en = &mut self.e[i];
-        en.src = Some((en.c, en.r));
-        en.c = x;
-        en.r = 0.0;
-        en.tn.clear();
-        if reliable {
-            en.tn.push(nu);
-        }
-        en.lines = None;
-        self.add_normal(i, nu);
+        self.make_contact_point(i, x, ang(self.e[i].c - x), 1);
         if pl {
             self.add_normal(i, np);
         }
