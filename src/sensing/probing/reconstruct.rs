@@ -663,7 +663,11 @@ impl Chain {
 
     /// The arc parameter of a point of the circle, if it is on the arc.
     fn arc_param(&self, x: Point) -> Option<f64> {
-        let phi = ang(self.c - x);
+        self.arc_param_at(ang(self.c - x))
+    }
+
+    /// [`Self::arc_param`] of the point c − r·u(φ).
+    fn arc_param_at(&self, phi: f64) -> Option<f64> {
         let s = wrap_tau(self.nin - phi) * self.r;
         let eps = 1e-12 * self.r.max(1.0);
         if s <= self.arclen + eps {
@@ -1090,19 +1094,35 @@ impl Run<'_> {
         }
         // chain(i) leaving on a line that grazes C(k) (both tangent to one edge of P, within
         // the tangency tolerance): rounding may keep the line just clear of the circle, and
-        // chain(i) would run on to ∂D. It reaches S̄(k) at the point of tangency.
+        // chain(i) would run on to ∂D; or dip it into the circle, and the crossing would be
+        // found up to √(2·tangent·r) round from the point of tangency, with a normal as far
+        // from the line's, so that ∂R seems to turn there (`is_sharp`) and a zero reading
+        // there is taken for a vertex. It reaches S̄(k) at the point of tangency, which may be
+        // the end b of k's arc (chain(i)'s line is then k's leaving line) to rounding.
+        let mut grazes = false;
         if ck.r > 0.0 && ck.arclen > 0.0 {
             let m = ch.b - ck.c;
             let t = -m.dot(&ch.dout);
             let foot = ch.b + t * ch.dout;
             let off = (foot - ck.c).norm() - ck.r;
-            if t >= 0.0 && off >= 0.0 && off <= self.tol.tangent && wants(&best, ch.arclen + t) {
-                let x = ck.c + (foot - ck.c) * (ck.r / (foot - ck.c).norm());
-                if let Some(sa) = ck.arc_param(x) {
+            grazes = t >= 0.0 && off.abs() <= self.tol.tangent;
+            if grazes && wants(&best, ch.arclen + t) {
+                // The point of tangency, where C(k)'s normal is the line's own (u(ν) is the
+                // line's direction turned back a quarter) if k is on the line's side.
+                let un = Vector::new(ch.dout.y, -ch.dout.x);
+                let (phi, uc) = if (ck.c - foot).dot(&un) > 0.0 {
+                    (ch.nout, un)
+                } else {
+                    let v = (ck.c - foot) / (ck.c - foot).norm();
+                    (ang(v), v)
+                };
+                let x = ck.c - ck.r * uc;
+                let at_end = (x - ck.b).norm() <= self.tol.point;
+                if let Some(sa) = ck.arc_param_at(phi).or(at_end.then_some(ck.arclen)) {
                     if self.debug {
                         eprintln!("grazing corner at ({:.12}, {:.12}), off {off:e}", x.x, x.y);
                     }
-                    take(&mut best, ch.arclen + t, x, Piece::Arc(ang(ck.c - x)), sa);
+                    take(&mut best, ch.arclen + t, x, Piece::Arc(phi), sa);
                 }
             }
         }
@@ -1110,6 +1130,10 @@ impl Run<'_> {
             let mut ch_hits = Hits::new();
             ch.cross_circle(ck.c, ck.r, &mut ch_hits);
             for &(s, x) in &ch_hits {
+                // A grazing line meets C(k) at the point of tangency alone (above).
+                if grazes && s > ch.arclen {
+                    continue;
+                }
                 // The angle is needed only for a crossing that would be kept.
                 if wants(&best, s) && ch.dir_at(s, x).dot(&(x - ck.c)) < 0.0 {
                     let phi = ang(ck.c - x);
@@ -1191,6 +1215,9 @@ impl Run<'_> {
                 })
             }
             (_, Some((s, x))) => {
+                if self.debug {
+                    eprintln!("chain leaves D: {ci:?}\n  before entering {ck:?}");
+                }
                 let (sk, _) = self
                     .cross_d(ck, f64::NEG_INFINITY, false)
                     .ok_or_else(|| self.bad("a chain never enters D"))?;

@@ -144,6 +144,51 @@ fn a_small_disk_beside_a_vertex_does_not_move_it() {
     check_one(&penta, disk, 2.3562702093767247).unwrap();
 }
 
+/// A line of ∂R tangent to a circle (two p-disks tangent to one edge, then a third disk tangent
+/// to it farther on) meets that circle at the point of tangency, even where rounding dips the
+/// line into the circle or puts the point a hair past the end of the circle's arc. Two cases
+/// from the 10 000-polygon test: in this triangle the ill-conditioned crossing, 1e-6 along the
+/// edge, made ∂R seem to turn there, the zero reading there became a vertex with a normal 1e-6
+/// rad off, and Phase 1 went round ∂D a second time; in the 12-gon the arc-end point was refused,
+/// the chain ran on to ∂D, and the ring wound round P twice. Judged against the true polygons:
+/// every vertex to 1e-7 of its size, within 3.5n + k + 2, no probe inside.
+#[test]
+fn a_line_grazing_a_circle_meets_it_at_the_point_of_tangency() {
+    let tri = Polygon::new(vec![
+        pt(-6.781395937013874, 4.314519926789744),
+        pt(-6.526318144780271, 6.280099446662804),
+        pt(-7.226164137230147, 6.212611048177062),
+    ])
+    .unwrap();
+    let disk = Disk::new(
+        pt(-6.844626073008097, 5.602410140543204),
+        1.3542637216271414,
+    )
+    .unwrap();
+    check_one(&tri, disk, 3.8881697679350404).unwrap();
+    let twelve = Polygon::new(vec![
+        pt(0.9013361600883876, -8.163093325575112),
+        pt(1.4998151985232662, -8.964231790856902),
+        pt(1.5802784403713368, -8.897284976334086),
+        pt(1.6533030485188212, -8.822294204446075),
+        pt(1.7180889500774739, -8.740081089782503),
+        pt(1.7739263371524965, -8.65154637643182),
+        pt(1.8202034436463714, -8.55766006924058),
+        pt(1.8564132478962438, -8.459450806237342),
+        pt(1.8821590277093638, -8.357994588659178),
+        pt(1.897158706934448, -8.254402992056955),
+        pt(1.901247945947022, -8.14981098764098),
+        pt(1.8943819421887351, -8.045364507298919),
+    ])
+    .unwrap();
+    let disk = Disk::new(
+        pt(1.6981927040878304, -8.50526797621337),
+        2.5077122906930236,
+    )
+    .unwrap();
+    check_one(&twelve, disk, 3.1151722402887834).unwrap();
+}
+
 /// The baseline strategy (Phase 1's choice to the end, no walk) determines the same polygons,
 /// with the same updates and confirmations.
 #[test]
