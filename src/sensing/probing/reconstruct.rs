@@ -1665,6 +1665,19 @@ impl Run<'_> {
         self.make_tangent_point(k, nu);
         self.add_normal(j, nu);
         self.add_normal(k, nu);
+        // A point on the line that is not a vertex has the line as its supporting line: the
+        // tangents of the disks condensed into it agree with it to within SAME_NORMAL but are
+        // known only to √(2·zero/r), and where its leaving line crosses the next circle at a
+        // shallow angle, such a difference moves the corner far enough along the circle that
+        // the next chain seems to start inside S(next) (a walk that probes one point forever).
+        for i in [j, k] {
+            let en = &mut self.e[i];
+            if let Some((lo, hi)) = en.lines {
+                if !en.vertex && turn(lo, hi) <= SAME_NORMAL {
+                    en.lines = Some((nu, nu));
+                }
+            }
+        }
         self.e[j].joined = Some((nu, h));
     }
 

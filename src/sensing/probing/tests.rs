@@ -189,6 +189,30 @@ fn a_line_grazing_a_circle_meets_it_at_the_point_of_tangency() {
     check_one(&twelve, disk, 3.1151722402887834).unwrap();
 }
 
+/// A point of a confirmed edge that is not a vertex leaves on the edge's line, not on the
+/// tangent of a disk condensed into it. In this quadrilateral (seen in the 10 000-polygon test)
+/// the two differed by 7e-11 rad; the point's leaving line crossed the next circle at a shallow
+/// angle, so the corner moved 5e-9 along it, the next chain seemed to start inside the disk
+/// probed after it, and the walk probed the same two points until the budget ran out. Judged
+/// against the true quadrilateral: every vertex to 1e-7 of its size, within 3.5n + k + 2, no
+/// probe inside.
+#[test]
+fn a_point_on_a_confirmed_edge_leaves_on_the_edge() {
+    let quad = Polygon::new(vec![
+        pt(-0.0741187374809737, -9.134825238402023),
+        pt(-0.10219455661050747, -9.620811258469223),
+        pt(0.693848599760522, -9.726231632952473),
+        pt(0.7774240266257268, -8.98693713899747),
+    ])
+    .unwrap();
+    let disk = Disk::new(
+        pt(0.3237398330736919, -9.367201317205298),
+        1.070528234298266,
+    )
+    .unwrap();
+    check_one(&quad, disk, 4.298010186679467).unwrap();
+}
+
 /// The baseline strategy (Phase 1's choice to the end, no walk) determines the same polygons,
 /// with the same updates and confirmations.
 #[test]
