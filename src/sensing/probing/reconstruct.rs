@@ -1116,9 +1116,22 @@ impl Run<'_> {
                     let v = (ck.c - foot) / (ck.c - foot).norm();
                     (ang(v), v)
                 };
-                let x = ck.c - ck.r * uc;
-                let at_end = (x - ck.b).norm() <= self.tol.point;
-                if let Some(sa) = ck.arc_param_at(phi).or(at_end.then_some(ck.arclen)) {
+                // Past the arc's end b it is b itself where chain(i)'s line is k's own leaving
+                // line fitted twice (the disks before k and k all tangent to one edge): the
+                // common tangent of two disks 1e-8 apart is known only to about 1e-7 rad (their
+                // readings are exact to a few ulps of the coordinates), and its point of
+                // tangency on a large C(k) can fall that far round past b.
+                let same = turn(ch.nout, ck.nout).abs() <= SAME_NORMAL;
+                let (x, phi, sa) = match ck.arc_param_at(phi) {
+                    Some(sa) => (ck.c - ck.r * uc, phi, Some(sa)),
+                    None if same => (ck.b, ck.nout, Some(ck.arclen)),
+                    None => {
+                        let x = ck.c - ck.r * uc;
+                        let at_end = (x - ck.b).norm() <= self.tol.point;
+                        (x, phi, at_end.then_some(ck.arclen))
+                    }
+                };
+                if let Some(sa) = sa {
                     if self.debug {
                         eprintln!("grazing corner at ({:.12}, {:.12}), off {off:e}", x.x, x.y);
                     }

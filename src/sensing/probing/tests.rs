@@ -213,6 +213,31 @@ fn a_point_on_a_confirmed_edge_leaves_on_the_edge() {
     check_one(&quad, disk, 4.298010186679467).unwrap();
 }
 
+/// Where a chain's line is the next disk's own leaving line fitted twice (the disks before it
+/// and it all tangent to one edge), the line meets the disk at the end of its arc even where
+/// the two fits differ by rounding and the point of tangency falls past that end. Refused, the
+/// chain runs on to ∂D and the ring winds round the part twice (traced in a triangle of the
+/// 10 000-polygon test, whose run still fails later for another reason); in this near-flat
+/// octagon from the same test the run ended with a known point 3e-9 inside a disk. Judged
+/// against the true octagon: every vertex to 1e-7 of its size, within 3.5n + k + 2, no probe
+/// inside.
+#[test]
+fn a_line_fitted_twice_meets_the_disk_at_its_arc_end() {
+    let oct = Polygon::new(vec![
+        pt(6.927923710814379, -4.368303145187486),
+        pt(6.51349810311375, -4.286369644040943),
+        pt(6.099026144081609, -4.204670940842996),
+        pt(6.6897348291054035, -4.856700247149305),
+        pt(7.281047675614777, -5.508181700759313),
+        pt(7.307088079841236, -5.292077319826775),
+        pt(7.332944533910695, -5.07595085246688),
+        pt(7.130596933623817, -4.722033814110587),
+    ])
+    .unwrap();
+    let disk = Disk::new(pt(6.910232501263209, -4.789285958048035), 2.732240405574521).unwrap();
+    check_one(&oct, disk, 1.931652984350592).unwrap();
+}
+
 /// The baseline strategy (Phase 1's choice to the end, no walk) determines the same polygons,
 /// with the same updates and confirmations.
 #[test]
