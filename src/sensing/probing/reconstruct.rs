@@ -1121,12 +1121,13 @@ impl Run<'_> {
                 // common tangent of two disks 1e-8 apart is known only to about 1e-7 rad (their
                 // readings are exact to a few ulps of the coordinates), and its point of
                 // tangency on a large C(k) can fall that far round past b.
-                let same = turn(ch.nout, ck.nout).abs() <= SAME_NORMAL;
+                let x = ck.c - ck.r * uc;
                 let (x, phi, sa) = match ck.arc_param_at(phi) {
-                    Some(sa) => (ck.c - ck.r * uc, phi, Some(sa)),
-                    None if same => (ck.b, ck.nout, Some(ck.arclen)),
+                    Some(sa) => (x, phi, Some(sa)),
+                    None if turn(ch.nout, ck.nout).abs() <= SAME_NORMAL => {
+                        (ck.b, ck.nout, Some(ck.arclen))
+                    }
                     None => {
-                        let x = ck.c - ck.r * uc;
                         let at_end = (x - ck.b).norm() <= self.tol.point;
                         (x, phi, at_end.then_some(ck.arclen))
                     }
@@ -1679,16 +1680,14 @@ impl Run<'_> {
         self.add_normal(j, nu);
         self.add_normal(k, nu);
         // A point on the line that is not a vertex has the line as its supporting line: the
-        // tangents of the disks condensed into it agree with it to within SAME_NORMAL but are
-        // known only to √(2·zero/r), and where its leaving line crosses the next circle at a
-        // shallow angle, such a difference moves the corner far enough along the circle that
-        // the next chain seems to start inside S(next) (a walk that probes one point forever).
+        // tangents of the disks condensed into it agree with it to within SAME_NORMAL (a wider
+        // cone makes it a vertex, `add_normal`) but are known only to √(2·zero/r), and where
+        // its leaving line crosses the next circle at a shallow angle, such a difference moves
+        // the corner far enough along the circle that the next chain seems to start inside
+        // S(next) (a walk that probes one point forever).
         for i in [j, k] {
-            let en = &mut self.e[i];
-            if let Some((lo, hi)) = en.lines {
-                if !en.vertex && turn(lo, hi) <= SAME_NORMAL {
-                    en.lines = Some((nu, nu));
-                }
+            if !self.e[i].vertex {
+                self.e[i].lines = Some((nu, nu));
             }
         }
         self.e[j].joined = Some((nu, h));
