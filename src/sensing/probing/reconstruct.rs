@@ -354,6 +354,11 @@ const SAME_NORMAL: f64 = 1e-7;
 /// cross at an angle whose sine is at least this; at shallower crossings a circle that passes
 /// the vertex within the point tolerance moves the crossing by that tolerance over the sine.
 const CROSSING_MIN_SIN: f64 = 0.1;
+/// How far the walk's halfway probe stands off the line it is placed on, as a fraction of its
+/// distance from the line's known point (`Run::probe_off_line`): a line off by up to this many
+/// radians (a condensed disk's tangent from r ≥ 2.4e-7 R, √(2·zero/r) ≤ 1e-2) still leaves the
+/// probe outside P.
+const OFF_LINE: f64 = 1e-2;
 /// A feasible arc is closed when its two ends are computed this fraction of `zero` apart or
 /// less (about 1e-14 of D's radius, rounding): an arc that is merely short leaves the contact
 /// anywhere on it. Measured: 1e-3 of `zero` 285 failures of the 10 000, `zero` itself 298.
@@ -894,6 +899,11 @@ impl Run<'_> {
         } else {
             Entry::disk(xp, f)
         };
+        self.add_probed(en, after, x)
+    }
+
+    /// Links a probed entry after `after` and settles the ring; takes the figure if it is due.
+    fn add_probed(&mut self, en: Entry, after: usize, x: Point) -> Result<usize, ProbingError> {
         let id = self.link_after(after, en);
         self.settle(id)?;
         if self.debug && self.dump_from.is_some_and(|from| self.probes.len() > from) {
@@ -903,6 +913,39 @@ impl Run<'_> {
             self.snapshot = Some(self.figure());
         }
         Ok(id)
+    }
+
+    /// Probes `off` out from x, a point on a line of ∂R with unit normal u, and links the
+    /// result after `after`. A reading of `off` (to within two `zero`) says ∂P passes through
+    /// x along the line: the disk touches it at its foot x, which becomes a known point, as a
+    /// zero reading at x would. The line may be a condensed disk's tangent, known only to
+    /// √(2·zero/r); run out over a long link it can cut into P, where a probe on it would read
+    /// −1. Standing off by `off` keeps the probe outside while the line is within
+    /// off / |x − the line's known point| radians of the truth.
+    fn probe_off_line(
+        &mut self,
+        x: Point,
+        u: Vector,
+        off: f64,
+        after: usize,
+    ) -> Result<usize, ProbingError> {
+        let xp = x + (off + self.tol.nudge) * u;
+        let f = self.read(xp, u)?;
+        if self.debug {
+            eprintln!(
+                "off-line probe at ({:.12}, {:.12}), {off:e} out: {f:e}",
+                x.x, x.y
+            );
+        }
+        let en = if (f - off - self.tol.nudge).abs() <= 2.0 * self.tol.zero {
+            let mut en = Entry::disk(xp - f * u, 0.0);
+            en.zero = 1;
+            en.src = Some((xp, f));
+            en
+        } else {
+            Entry::disk(xp, f)
+        };
+        self.add_probed(en, after, x)
     }
 
     fn go(&mut self, start: f64) -> Result<Vec<Point>, ProbingError> {
@@ -2031,6 +2074,8 @@ impl Run<'_> {
             let k = self.next(j);
             let c = self.corner(j)?;
             // (point, push, link after, zero threshold, whether the point is a corner of ∂R)
+            // How far the probe stands off its line (`probe_off_line`), if it does.
+            let mut off = 0.0;
             let (x, nrm, after, zero, at_corner) = match c {
                 Corner::Meet {
                     x,
@@ -2105,26 +2150,21 @@ impl Run<'_> {
                     // halfway between j and k instead, on k's arriving line: a disk there
                     // touches ∂P between the two, away from both. A point k with no supporting
                     // line arrives on the chord from j, which may cross P: then take j's leaving
-                    // line, a supporting line, if j has one.
+                    // line, a supporting line, if j has one. The probe stands off the line
+                    // (`probe_off_line`): the line may be a tangent known only roughly.
                     let half = 0.5 * (self.e[k].c - self.e[j].c).norm();
-                    match (
+                    let (x, n) = match (
                         self.e[k].is_point() && self.e[k].lines.is_none(),
                         self.e[j].lines,
                     ) {
-                        (true, Some((_, hi))) => (
-                            self.e[j].c + half * self.trig.w(hi),
-                            self.trig.u(hi),
-                            j,
-                            self.tol.zero,
-                            false,
-                        ),
+                        (true, Some((_, hi))) => (self.e[j].c + half * self.trig.w(hi), hi),
                         _ => {
                             let ch = self.chain(k)?;
-                            let s = -0.5 * (ch.a - self.e[j].c).norm();
-                            let (x, n) = ch.at(s);
-                            (x, self.trig.u(n), j, self.tol.zero, false)
+                            ch.at(-0.5 * (ch.a - self.e[j].c).norm())
                         }
-                    }
+                    };
+                    off = (OFF_LINE * half).max(self.tol.nudge);
+                    (x, self.trig.u(n), j, self.tol.zero, false)
                 }
                 Corner::Meet {
                     on_i: Piece::In | Piece::Out,
@@ -2161,6 +2201,7 @@ impl Run<'_> {
                         if let Ok(c) = self.corner(i) {
                             let (y, n) = self.corner_probe(&c);
                             if (y - x).norm() > self.tol.point {
+                                off = 0.0;
                                 (x, nrm, after, zero, at_corner) =
                                     (y, n, i, self.tol.zero, Self::is_sharp(&c));
                                 found = true;
@@ -2184,7 +2225,11 @@ impl Run<'_> {
                 stalls = 0;
             }
             last = Some(x);
-            self.probe_at_zero(x, nrm, after, zero, at_corner)?;
+            if off > 0.0 {
+                self.probe_off_line(x, nrm, off, after)?;
+            } else {
+                self.probe_at_zero(x, nrm, after, zero, at_corner)?;
+            }
         }
         Err(ProbingError::BudgetExceeded {
             budget: self.budget,

@@ -244,6 +244,60 @@ fn a_line_fitted_twice_meets_the_disk_at_its_arc_end() {
     );
 }
 
+/// The walk's halfway probe stands off the line it is placed on. Trial 205 of the 10 000 (a
+/// near-flat 12-gon): the line through a zero reading near the third vertex is that point's
+/// tangent to a disk condensed into it, 7e-11 rad off, and the other known point lies on the
+/// edge before the near-flat second vertex, 5e-11 inside the next edge's line; halfway, 0.36
+/// from both, a probe on the line read −1. Trial 5704 (a near-flat 16-gon with two edges
+/// 1.7e-3 long): the point's line came from a disk of radius 8.5e-4 whose contact lies 6e-8
+/// round its circle, 7e-5 rad off, and the probe halfway was 3e-8 inside. Judged against the
+/// true polygons: every vertex to 1e-7 of the size, within 3.5n + k + 2, no probe inside.
+#[test]
+fn the_halfway_probe_stands_off_a_rough_line() {
+    check_case(
+        &[
+            (2.295132978965886, 6.174744530314591),
+            (2.890015696056717, 5.762709111730864),
+            (3.4849833547095193, 5.350796355897739),
+            (3.8756499871240058, 5.748413077029776),
+            (4.265945073110953, 6.1463945093357415),
+            (4.2450855731383115, 6.4072916337409636),
+            (4.224125090689391, 6.668180664628679),
+            (4.181815791399413, 6.757250610273218),
+            (4.139488500697365, 6.846312007552592),
+            (3.697519417724928, 7.088252729725495),
+            (3.2553345116904184, 7.329798775489641),
+            (2.7751151700825374, 6.752370225010792),
+        ],
+        (3.610850928782454, 6.419376185894174),
+        2.1257114045230576,
+        0.11151079221220943,
+    );
+    check_case(
+        &[
+            (-2.063835164116226, 8.58202140544818),
+            (-2.1317297134744124, 8.279657927494846),
+            (-2.199511029662395, 7.977269045740883),
+            (-2.1993446798609493, 7.975537191139588),
+            (-2.1991770645268542, 7.973805458563165),
+            (-1.7332124002535219, 7.523431474336569),
+            (-1.2668283657344985, 7.073491782416356),
+            (-0.9472162678007766, 7.163746689029989),
+            (-0.6276783706136497, 7.254263944703478),
+            (-0.5170515161969866, 7.964693395816649),
+            (-0.40671584846419495, 8.675168128902243),
+            (-0.46487844743323503, 8.739558671276813),
+            (-0.5230838748834549, 8.803910501720567),
+            (-0.6957452611809614, 8.908778611378901),
+            (-0.868462787511203, 9.013554232779354),
+            (-1.4661811462941086, 8.797876933315907),
+        ],
+        (-1.269415746125464, 8.169172837128968),
+        2.9961893975852343,
+        4.740713045054411,
+    );
+}
+
 /// The baseline strategy (Phase 1's choice to the end, no walk) determines the same polygons,
 /// with the same updates and confirmations.
 #[test]
@@ -283,14 +337,14 @@ fn random_case(rng: &mut ChaCha8Rng, t: usize) -> (Family, Polygon, Disk, f64) {
 /// ones): every run matches the true polygon to 1e-7 of its size, stays within 3.5n + k + 2
 /// probes and never probes inside. Prints the failures by family and kind.
 ///
-/// Known failing (docs/probing.md, "Status"): about one run in forty fails, most of them in the
+/// Known failing (docs/probing.md, "Status"): about one run in forty-five fails, half of them in the
 /// near-flat family. Run with
 /// `cargo test --release --lib sensing::probing::tests::ten_thousand_random_polygons -- --ignored --exact --nocapture`
 /// (`PROBE_TRIALS=n` for fewer, `PROBE_ALL=1` to list every failure, `PROBE_TRIAL=i
 /// PROBE_DEBUG=1` to trace one, and `PROBE_DUMP_FROM=k` to print the ring near each probe
 /// after the k-th, `PROBE_DUMP_ALL=1` the whole ring).
 #[test]
-#[ignore = "Algorithm 1 fails on about 2.5% of random polygons (see docs/probing.md, Status)"]
+#[ignore = "Algorithm 1 fails on about 2.2% of random polygons (see docs/probing.md, Status)"]
 fn ten_thousand_random_polygons() {
     let trials: usize = std::env::var("PROBE_TRIALS")
         .ok()
