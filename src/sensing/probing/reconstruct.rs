@@ -354,6 +354,11 @@ const SAME_NORMAL: f64 = 1e-7;
 /// cross at an angle whose sine is at least this; at shallower crossings a circle that passes
 /// the vertex within the point tolerance moves the crossing by that tolerance over the sine.
 const CROSSING_MIN_SIN: f64 = 0.1;
+/// A disk through a known point gives the point its tangent there as a supporting line only
+/// if it fixes that tangent to this many radians, √(2·zero/r) (r ≥ 2.4e-9 R): a tinier disk's
+/// tangent may be any of the lines through the point within a radian or so, and the point's
+/// chain would leave on it (docs/probing.md, Decisions).
+const POINT_LINE_TURN: f64 = 0.1;
 /// How far the walk's halfway probe stands off the line it is placed on, as a fraction of its
 /// distance from the line's known point (`Run::probe_off_line`): a line off by up to this many
 /// radians (a condensed disk's tangent from r ≥ 2.4e-7 R, √(2·zero/r) ≤ 1e-2) still leaves the
@@ -1455,9 +1460,12 @@ impl Run<'_> {
                     return Ok(None);
                 }
                 let nu = ang(dc - pc);
-                self.add_normal(p, nu);
-                // The disk's tangent at p is a supporting line. Its direction is known only to
-                // within √(2·zero/r); `vertices` refits every edge through its extreme members.
+                // The disk's tangent at p is a supporting line, if the disk fixes it at all
+                // (`POINT_LINE_TURN`). Its direction is known only to within √(2·zero/r);
+                // `vertices` refits every edge through its extreme members.
+                if (2.0 * tol.zero / dr).sqrt() <= POINT_LINE_TURN {
+                    self.add_normal(p, nu);
+                }
                 if self.reliable_tangent(dr) {
                     self.e[p].tn.push(nu);
                 }

@@ -298,6 +298,26 @@ fn the_halfway_probe_stands_off_a_rough_line() {
     );
 }
 
+/// A disk through a known point that fixes its tangent there only to √(2·zero/r) > 0.1 rad
+/// gives the point no supporting line. Trial 8880 of the 10 000 (a short-edges quadrilateral):
+/// the zero reading at the third vertex took the tangent of a disk of radius 4e-9 touching the
+/// next edge 4e-8 along, known to 0.12 rad; the vertex's chain left on it, the ring went round
+/// ∂D again and a later probe landed inside. Judged against the true polygon.
+#[test]
+fn a_tiny_disk_gives_its_point_no_supporting_line() {
+    check_case(
+        &[
+            (1.1565139235411825, -4.341137104718023),
+            (1.156458446062496, -4.341053904661832),
+            (-0.5345663436944232, -5.407758674942584),
+            (-0.5327373957339618, -5.410815623294812),
+        ],
+        (0.3114171575438234, -4.8751913269043134),
+        2.8113714117081927,
+        1.604192051147208,
+    );
+}
+
 /// The baseline strategy (Phase 1's choice to the end, no walk) determines the same polygons,
 /// with the same updates and confirmations.
 #[test]
