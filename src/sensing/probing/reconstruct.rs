@@ -1398,13 +1398,19 @@ impl Run<'_> {
         self.add_normal(i, nu);
     }
 
+    /// How well a disk of radius r through a known point fixes its tangent there, in radians:
+    /// the point is within `zero` of the circle, so the disk's contact with P may be up to
+    /// √(2·zero/r) round from it.
+    fn tangent_error(&self, r: f64) -> f64 {
+        (2.0 * self.tol.zero / r).sqrt()
+    }
+
     /// Whether a disk of radius r through a known point fixes its tangent there well enough to
     /// serve as a supporting line that confirms an edge (the paper's condensed disk, counted
-    /// as two p-disks): the point is within `zero` of the circle, so the disk's contact with P
-    /// may be up to √(2·zero/r) radians round from it, and a line confirmed through a worse
-    /// anchor can swallow a vertex that turns by less (docs/probing.md, Decisions).
+    /// as two p-disks): a line confirmed through a worse anchor can swallow a vertex that
+    /// turns by less than `tangent_error` (docs/probing.md, Decisions).
     fn reliable_tangent(&self, r: f64) -> bool {
-        (2.0 * self.tol.zero / r).sqrt() <= ANCHOR_TURN
+        self.tangent_error(r) <= ANCHOR_TURN
     }
 
     /// The condense operation (§II.B) on j and k = next(j), and its point analogues. Returns
@@ -1463,7 +1469,7 @@ impl Run<'_> {
                 // The disk's tangent at p is a supporting line, if the disk fixes it at all
                 // (`POINT_LINE_TURN`). Its direction is known only to within √(2·zero/r);
                 // `vertices` refits every edge through its extreme members.
-                if (2.0 * tol.zero / dr).sqrt() <= POINT_LINE_TURN {
+                if self.tangent_error(dr) <= POINT_LINE_TURN {
                     self.add_normal(p, nu);
                 }
                 if self.reliable_tangent(dr) {
@@ -2083,7 +2089,7 @@ impl Run<'_> {
             let c = self.corner(j)?;
             // (point, push, link after, zero threshold, whether the point is a corner of ∂R)
             // How far the probe stands off its line (`probe_off_line`), if it does.
-            let mut off = 0.0;
+            let mut off = None;
             let (x, nrm, after, zero, at_corner) = match c {
                 Corner::Meet {
                     x,
@@ -2171,7 +2177,7 @@ impl Run<'_> {
                             ch.at(-0.5 * (ch.a - self.e[j].c).norm())
                         }
                     };
-                    off = (OFF_LINE * half).max(self.tol.nudge);
+                    off = Some((OFF_LINE * half).max(self.tol.nudge));
                     (x, self.trig.u(n), j, self.tol.zero, false)
                 }
                 Corner::Meet {
@@ -2209,7 +2215,7 @@ impl Run<'_> {
                         if let Ok(c) = self.corner(i) {
                             let (y, n) = self.corner_probe(&c);
                             if (y - x).norm() > self.tol.point {
-                                off = 0.0;
+                                off = None;
                                 (x, nrm, after, zero, at_corner) =
                                     (y, n, i, self.tol.zero, Self::is_sharp(&c));
                                 found = true;
@@ -2233,11 +2239,10 @@ impl Run<'_> {
                 stalls = 0;
             }
             last = Some(x);
-            if off > 0.0 {
-                self.probe_off_line(x, nrm, off, after)?;
-            } else {
-                self.probe_at_zero(x, nrm, after, zero, at_corner)?;
-            }
+            match off {
+                Some(off) => self.probe_off_line(x, nrm, off, after)?,
+                None => self.probe_at_zero(x, nrm, after, zero, at_corner)?,
+            };
         }
         Err(ProbingError::BudgetExceeded {
             budget: self.budget,
