@@ -2092,6 +2092,19 @@ impl Run<'_> {
             let mut off = None;
             let (x, nrm, after, zero, at_corner) = match c {
                 Corner::Meet {
+                    on_k: Piece::Arc(_),
+                    ..
+                } if let Some((y, hi, lo)) = self.two_edges_vertex(k) => {
+                    self.make_contact_point(k, y, ang(self.e[k].c - y), 1);
+                    self.add_normal(k, hi);
+                    self.add_normal(k, lo);
+                    if self.debug {
+                        eprintln!("vertex of two edges at ({:.12}, {:.12})", y.x, y.y);
+                    }
+                    self.settle(k)?;
+                    continue;
+                }
+                Corner::Meet {
                     x,
                     on_i,
                     on_k: Piece::Arc(_),
@@ -2264,6 +2277,46 @@ impl Run<'_> {
         } else {
             false
         }
+    }
+
+    /// Two confirmed edges and a p-disk k between them whose centre lies in the normal cone
+    /// of the edges' crossing y: the disk meets the wedge of the two half-planes, which holds
+    /// P, at y alone (for q in the wedge, (q − y)·(c − y) ≤ 0, so |q − c| ≥ r), and it touches
+    /// P, so y is a point of P on both edges, the vertex between them (§II.F, rule 4).
+    /// Returns y and the two edges' normals. The corner of j = prev(k) on C(k), which
+    /// [`Self::virtual_vertex_at`] tests, is found only to j's line's offset over the sine of
+    /// the line's angle with the circle, and a line confirmed over a short stretch may be run
+    /// out far: in trial 3829 of the 10 000 a line fixed over 1.5e-6 was run out 0.2 and was
+    /// 7.8e-11 off at the vertex, where it crossed C(k) at 0.0054 rad, while the two lines
+    /// cross there at 0.2 rad. So the lines' own crossing is tested, to the tolerance of one
+    /// point.
+    fn two_edges_vertex(&self, k: usize) -> Option<(Point, f64, f64)> {
+        let (j, k2) = (self.prev(k), self.next(k));
+        let (en, ej) = (&self.e[k2], &self.e[j]);
+        if en.r > 0.0 || ej.r > 0.0 || self.e[k].r == 0.0 {
+            return None;
+        }
+        let ((lo, _), (_, hi)) = (en.lines?, ej.lines?);
+        let confirmed = |i: usize, nu: f64| {
+            self.e[i]
+                .joined
+                .is_some_and(|(n, _)| turn(n, nu).abs() <= SAME_NORMAL)
+        };
+        if !confirmed(self.prev(j), hi) || !confirmed(k2, lo) {
+            return None;
+        }
+        let (un, d) = (self.trig.u(lo), self.trig.w(hi));
+        let den = un.dot(&d);
+        if den.abs() < CROSSING_MIN_SIN {
+            return None;
+        }
+        let y = ej.c + d * (un.dot(&(en.c - ej.c)) / den);
+        let (ck, rk) = (self.e[k].c, self.e[k].r);
+        let phi = ang(ck - y);
+        let in_cone = turn(hi, phi) > 0.0 && turn(hi, phi) < turn(hi, lo);
+        let on_k = ((y - ck).norm() - rk).abs() <= self.tol.point;
+        let apart = (y - en.c).norm() > self.tol.point && (y - ej.c).norm() > self.tol.point;
+        (in_cone && on_k && apart).then_some((y, hi, lo))
     }
 
     /// The confirmed vertices, counterclockwise, once every link of X lies on a confirmed line.
