@@ -437,7 +437,9 @@ struct Entry {
     r: f64,
     /// For a point: the normal cone [lo, hi] of the supporting lines known there.
     lines: Option<(f64, f64)>,
-    /// Zero readings at this point (a probe that read 0 here).
+    /// Zero readings at this point (a probe that read 0 here), or 1 for the contact of a disk
+    /// whose feasible arc closed to a point (`closed_after_line`), known as well: a measured
+    /// point of ∂P.
     zero: u32,
     /// Normals of the tangent lines of the real p-disks condensed into this point.
     tn: smallvec::SmallVec<[f64; 2]>,
@@ -2157,6 +2159,22 @@ impl Run<'_> {
                     // itself, already known to read 0: the line through it is not yet
                     // determined and probing it again would tell nothing.
                     let ck = self.corner(k)?;
+                    if let Some((y, nu)) = self.closed_after_line(j, &c, &ck) {
+                        // ζ(k) ∩ ∂R is one point: C(k) touches P there, on j's line, and
+                        // probing it would only read 0.
+                        self.make_contact_point(k, y, ang(self.e[k].c - y), 1);
+                        self.add_normal(k, nu);
+                        // Known to rounding, as a zero reading there would know it.
+                        self.e[k].zero = 1;
+                        // As a probe there would have been: the walk's next point is judged
+                        // a stall against this one.
+                        last = Some(y);
+                        if self.debug {
+                            eprintln!("ζ(#{k}) closed after a line at ({:.12}, {:.12})", y.x, y.y);
+                        }
+                        self.settle(k)?;
+                        continue;
+                    }
                     let chk = self.chain(k)?;
                     let (x, n, q) = match ck {
                         Corner::Meet {
@@ -2277,6 +2295,43 @@ impl Run<'_> {
         } else {
             false
         }
+    }
+
+    /// Where the walk's corner c, j's line entering C(k), is also where chain(k) leaves C(k)
+    /// (corner `ck`), both crossing the circle: ζ(k) ∩ ∂R is that point alone, so C(k) touches
+    /// P there (§II.F: the feasible arc of a cp-disk holds its contact; rule 4 with the line
+    /// chain(k) leaves on as the second line). Returns the point and j's line's normal. Case c
+    /// would probe the arc's other end, this same point, and read 0 there, learning nothing
+    /// more: with a disk of Phase 1 through the vertex ending a confirmed edge, that zero
+    /// reading is the probe Table I (case 1, ω(v) = 1) does not count. Only j's line and C(k)'s
+    /// tangent are supporting lines there: the line chain(k) leaves on is a common tangent of
+    /// two disks, which need not touch one edge, so it does not join the point's cone.
+    fn closed_after_line(&self, j: usize, c: &Corner, ck: &Corner) -> Option<(Point, f64)> {
+        if !self.e[j].is_point() || self.e[j].lines.is_none() {
+            return None;
+        }
+        let (
+            Corner::Meet {
+                x: x0,
+                on_i: Piece::In | Piece::Out,
+                on_k: Piece::Arc(a0),
+                ni,
+                ..
+            },
+            Corner::Meet {
+                x: x1,
+                on_i: Piece::Arc(a1),
+                nk,
+                ..
+            },
+        ) = (*c, *ck)
+        else {
+            return None;
+        };
+        let closed = (x0 - x1).norm() <= CLOSED_ARC * self.tol.zero
+            && turn(ni, a0).abs() > SAME_NORMAL
+            && turn(a1, nk).abs() > SAME_NORMAL;
+        closed.then_some((x0 + (x1 - x0) * 0.5, ni))
     }
 
     /// Two confirmed edges and a p-disk k between them whose centre lies in the normal cone

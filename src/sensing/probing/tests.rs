@@ -374,6 +374,30 @@ fn two_confirmed_edges_and_a_disk_between_them_meet_at_the_vertex() {
     );
 }
 
+/// A vertex ending a confirmed edge with a disk of Phase 1 through it: where the walk's line
+/// enters that disk at the point where the disk's chain leaves it, the feasible arc is that
+/// point, the disk's contact, and probing it would only read 0. Table I (case 1, ω(v) = 1)
+/// does not count that zero reading. Trial 1935 of `ten_thousand_random_polygons` (a disc
+/// 7-gon) took 28 probes against the bound of 27.5: the walk read 0 at every vertex, five of
+/// them vertices that a disk of Phase 1 already touched. It now takes 23.
+#[test]
+fn a_phase_1_disk_through_a_vertex_saves_its_zero_reading() {
+    check_case(
+        &[
+            (-7.705168511865911, 3.941419618916701),
+            (-8.201428263932339, 4.0840833755842825),
+            (-8.694518544454269, 3.9444431300179477),
+            (-8.83730641874158, 3.5918154083711102),
+            (-8.90940846636052, 2.4141211080655482),
+            (-8.112131934952526, 2.4525182890055124),
+            (-7.617909687063425, 2.7457980377174094),
+        ],
+        (-8.296838832481509, 3.3105998525255016),
+        3.0403599015398393,
+        3.269362046385795,
+    );
+}
+
 /// The baseline strategy (Phase 1's choice to the end, no walk) determines the same polygons,
 /// with the same updates and confirmations.
 #[test]
