@@ -719,6 +719,25 @@ fn circle_circle(c0: Point, r0: f64, c1: Point, r1: f64) -> arrayvec::ArrayVec<P
     [m - perp * h, m + perp * h].into()
 }
 
+/// Where a feasible arc ζ(i) ∩ ∂R has closed to one point: the corner where the piece before
+/// enters C(i) (at x0, normal n0 there, the circle's a0) and the one where chain(i) leaves it
+/// (x1, the circle's a1, normal n1 of what it enters) within `CLOSED_ARC` of `zero`, both
+/// crossing the circle rather than grazing it. Returns the point.
+fn closed_arc(
+    x0: Point,
+    n0: f64,
+    a0: f64,
+    x1: Point,
+    a1: f64,
+    n1: f64,
+    zero: f64,
+) -> Option<Point> {
+    let closed = (x0 - x1).norm() <= CLOSED_ARC * zero
+        && turn(n0, a0).abs() > SAME_NORMAL
+        && turn(a1, n1).abs() > SAME_NORMAL;
+    closed.then(|| x0 + (x1 - x0) * 0.5)
+}
+
 /// Where a chain is at a corner.
 #[derive(Clone, Copy, Debug, PartialEq)]
 enum Piece {
@@ -1400,6 +1419,22 @@ impl Run<'_> {
         self.add_normal(i, nu);
     }
 
+    /// Makes disk i the point x where it touches P ([`Self::make_contact_point`]), with
+    /// `lines` as further supporting lines there.
+    fn contact_with_lines(&mut self, i: usize, x: Point, lines: impl IntoIterator<Item = f64>) {
+        self.make_contact_point(i, x, ang(self.e[i].c - x), 1);
+        for nu in lines {
+            self.add_normal(i, nu);
+        }
+    }
+
+    /// Whether the link from i to next(i) lies on a confirmed edge of normal ν.
+    fn joined_along(&self, i: usize, nu: f64) -> bool {
+        self.e[i]
+            .joined
+            .is_some_and(|(n, _)| turn(n, nu).abs() <= SAME_NORMAL)
+    }
+
     /// How well a disk of radius r through a known point fixes its tangent there, in radians:
     /// the point is within `zero` of the circle, so the disk's contact with P may be up to
     /// √(2·zero/r) round from it.
@@ -1588,20 +1623,11 @@ impl Run<'_> {
         if !ok_p || !ok_n {
             return Ok(None);
         }
-        if (x0 - x1).norm() > CLOSED_ARC * self.tol.zero
-            || turn(np, a0).abs() <= SAME_NORMAL
-            || turn(a1, nn).abs() <= SAME_NORMAL
-        {
+        let Some(x) = closed_arc(x0, np, a0, x1, a1, nn, self.tol.zero) else {
             return Ok(None);
-        }
-        let x = x0 + (x1 - x0) * 0.5;
-        self.make_contact_point(i, x, ang(self.e[i].c - x), 1);
-        if pl {
-            self.add_normal(i, np);
-        }
-        if nl {
-            self.add_normal(i, nn);
-        }
+        };
+        let lines = [pl.then_some(np), nl.then_some(nn)];
+        self.contact_with_lines(i, x, lines.into_iter().flatten());
         if self.debug {
             eprintln!(
                 "vertex where ζ(#{i}) closes: ({:.12}, {:.12}), lines {pl} {nl}, turns {:e} {:e}",
@@ -2097,9 +2123,7 @@ impl Run<'_> {
                     on_k: Piece::Arc(_),
                     ..
                 } if let Some((y, hi, lo)) = self.two_edges_vertex(k) => {
-                    self.make_contact_point(k, y, ang(self.e[k].c - y), 1);
-                    self.add_normal(k, hi);
-                    self.add_normal(k, lo);
+                    self.contact_with_lines(k, y, [hi, lo]);
                     if self.debug {
                         eprintln!("vertex of two edges at ({:.12}, {:.12})", y.x, y.y);
                     }
@@ -2162,8 +2186,7 @@ impl Run<'_> {
                     if let Some((y, nu)) = self.closed_after_line(j, &c, &ck) {
                         // ζ(k) ∩ ∂R is one point: C(k) touches P there, on j's line, and
                         // probing it would only read 0.
-                        self.make_contact_point(k, y, ang(self.e[k].c - y), 1);
-                        self.add_normal(k, nu);
+                        self.contact_with_lines(k, y, [nu]);
                         // Known to rounding, as a zero reading there would know it.
                         self.e[k].zero = 1;
                         // As a probe there would have been: the walk's next point is judged
@@ -2215,10 +2238,7 @@ impl Run<'_> {
                     on_i: Piece::In | Piece::Out,
                     ni,
                     ..
-                } if self.e[self.prev(j)]
-                    .joined
-                    .is_some_and(|(n0, _)| turn(n0, ni).abs() <= SAME_NORMAL) =>
-                {
+                } if self.joined_along(self.prev(j), ni) => {
                     // Case b: the end of the confirmed line in the closure of the feasible
                     // region. A reading within a few nudges there is the vertex ending the
                     // edge (the corner is on ∂P and the edge cannot run past it).
@@ -2328,10 +2348,7 @@ impl Run<'_> {
         else {
             return None;
         };
-        let closed = (x0 - x1).norm() <= CLOSED_ARC * self.tol.zero
-            && turn(ni, a0).abs() > SAME_NORMAL
-            && turn(a1, nk).abs() > SAME_NORMAL;
-        closed.then_some((x0 + (x1 - x0) * 0.5, ni))
+        closed_arc(x0, ni, a0, x1, a1, nk, self.tol.zero).map(|x| (x, ni))
     }
 
     /// Two confirmed edges and a p-disk k between them whose centre lies in the normal cone
@@ -2348,16 +2365,11 @@ impl Run<'_> {
     fn two_edges_vertex(&self, k: usize) -> Option<(Point, f64, f64)> {
         let (j, k2) = (self.prev(k), self.next(k));
         let (en, ej) = (&self.e[k2], &self.e[j]);
-        if en.r > 0.0 || ej.r > 0.0 || self.e[k].r == 0.0 {
+        if !en.is_point() || !ej.is_point() || self.e[k].is_point() {
             return None;
         }
         let ((lo, _), (_, hi)) = (en.lines?, ej.lines?);
-        let confirmed = |i: usize, nu: f64| {
-            self.e[i]
-                .joined
-                .is_some_and(|(n, _)| turn(n, nu).abs() <= SAME_NORMAL)
-        };
-        if !confirmed(self.prev(j), hi) || !confirmed(k2, lo) {
+        if !self.joined_along(self.prev(j), hi) || !self.joined_along(k2, lo) {
             return None;
         }
         let (un, d) = (self.trig.u(lo), self.trig.w(hi));
