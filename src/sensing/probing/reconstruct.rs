@@ -441,8 +441,10 @@ struct Entry {
     /// whose feasible arc closed to a point (`closed_after_line`), known as well: a measured
     /// point of ∂P.
     zero: u32,
-    /// Normals of the tangent lines of the real p-disks condensed into this point.
-    tn: smallvec::SmallVec<[f64; 2]>,
+    /// Normals of the tangent lines of the real p-disks condensed into this point, each with
+    /// how well it is known: √(2·zero/r) for a disk of radius r through a known point
+    /// (`tangent_error`), 0 for a disk made its tangent point on a confirmed line.
+    tn: smallvec::SmallVec<[(f64, f64); 2]>,
     /// Confirmed vertex.
     vertex: bool,
     /// For a point: the p-disk (centre, radius) that put it there, when there was one: the
@@ -1396,7 +1398,7 @@ impl Run<'_> {
             en.src = Some((en.c, en.r));
             en.c -= en.r * self.trig.u(nu);
             en.r = 0.0;
-            en.tn.push(nu);
+            en.tn.push((nu, 0.0));
         }
     }
 
@@ -1405,6 +1407,7 @@ impl Run<'_> {
     /// condensed tangents if the disk is large enough to fix it (`reliable_tangent`).
     fn make_contact_point(&mut self, i: usize, x: Point, nu: f64, copies: usize) {
         let reliable = self.reliable_tangent(self.e[i].r);
+        let err = self.tangent_error(self.e[i].r);
         let en = &mut self.e[i];
         en.src = Some((en.c, en.r));
         en.c = x;
@@ -1412,7 +1415,7 @@ impl Run<'_> {
         en.tn.clear();
         if reliable {
             for _ in 0..copies {
-                en.tn.push(nu);
+                en.tn.push((nu, err));
             }
         }
         en.lines = None;
@@ -1510,7 +1513,8 @@ impl Run<'_> {
                     self.add_normal(p, nu);
                 }
                 if self.reliable_tangent(dr) {
-                    self.e[p].tn.push(nu);
+                    let err = self.tangent_error(dr);
+                    self.e[p].tn.push((nu, err));
                 }
                 self.unlink(d);
                 Ok(Some([p, self.prev(p), self.next(p)].into()))
@@ -1667,7 +1671,8 @@ impl Run<'_> {
     /// - a known point of ∂P between two known points: a boundary point inside a segment of a
     ///   convex set has the segment on its supporting line (a zero-disk between two disks
     ///   forces nothing: the disks may touch P off the line);
-    /// - a point where a condensed disk's tangent line is this line;
+    /// - a point where a condensed disk's tangent line is this line, unless that tangent alone
+    ///   fixes the line over too long a lever ([`Self::tilts_alone`]);
     /// - two measured points of ∂P and a third member ([`Self::measured_pair_and_another`]).
     ///
     /// With tolerances the tests are taken at a distance: the members on either side must be
@@ -1703,12 +1708,30 @@ impl Run<'_> {
             {
                 // A known point inside a segment of known points: the segment is in ∂P.
                 true
-            } else if en.tn.iter().any(|&t| turn(t, nu).abs() <= TN_MATCH) {
+            } else if en.tn.iter().any(|&(t, err)| {
+                turn(t, nu).abs() <= TN_MATCH && !self.tilts_alone(run, m, err, &ts, tm)
+            }) {
                 ts.iter().any(|&t| (t - tm).abs() >= sep)
             } else {
                 false
             }
         })
+    }
+
+    /// Whether a line resting on m's condensed tangent (error `err`, m at `tm` along the line)
+    /// could hide a vertex that tilts it by more than `LINE_ERROR` × R: with one more member
+    /// only, and that one not a measured point of ∂P, the tangent alone fixes the line's
+    /// direction, so over the lever to that member it may be off by err × lever. Trial 637 (a
+    /// near-flat 15-gon): a zero reading at the tangent point of the line from a point of the
+    /// last edge to a disk of radius 0.0117 has that disk's tangent (err 8e-5) along the line
+    /// by construction, and a vertex 0.015 past the point, turning by 4.6e-4, hides under the
+    /// 0.23 lever.
+    fn tilts_alone(&self, run: &[usize], m: usize, err: f64, ts: &[f64], tm: f64) -> bool {
+        if run.len() != 2 || run.iter().any(|&o| o != m && self.e[o].zero > 0) {
+            return false;
+        }
+        let lever = ts.iter().map(|&t| (t - tm).abs()).fold(0.0, f64::max);
+        err * lever > LINE_ERROR * self.disk.radius
     }
 
     /// Two measured points of ∂P (zero readings) on the line, at least `PAIR` nudges apart,

@@ -374,6 +374,52 @@ fn two_confirmed_edges_and_a_disk_between_them_meet_at_the_vertex() {
     );
 }
 
+/// A condensed tangent with one more member, not a measured point, fixes the line's direction
+/// alone: over a long lever its error √(2·zero/r) can hide a vertex (`tilts_alone`). Trial 637
+/// of `ten_thousand_random_polygons` (a near-flat 15-gon): a zero reading at the tangent point
+/// of the line from a point of the last edge to a disk of radius 0.0117 has that disk's tangent
+/// along the line by construction, known to 8e-5 rad; the line, confirmed over a lever of 0.23,
+/// swallowed a vertex 0.015 past the point (turning by 4.6e-4), and the answer had a vertex
+/// 0.015 off. Trial 9223 (a near-flat pentagon): such a line through a tangent 4.7e-7 rad off
+/// cut into P, and a probe on it landed inside.
+#[test]
+fn a_lone_condensed_tangent_does_not_confirm_a_line_over_a_long_lever() {
+    check_case(
+        &[
+            (-3.747926000114179, 0.7953226107718893),
+            (-3.628527547628595, 0.7942691011137918),
+            (-3.5091285674189225, 0.7932772022066278),
+            (-3.0661274772655447, 1.2495072824624516),
+            (-2.623323979244326, 1.7059291423108698),
+            (-2.6547613480512604, 1.9255334776374644),
+            (-2.6863068049629453, 2.1451223125083922),
+            (-2.9904530690252744, 2.4390358876690663),
+            (-3.2947964596120807, 2.7327453362963245),
+            (-3.798259053088204, 2.6259796670187456),
+            (-4.301638075819676, 2.5188206700100886),
+            (-4.393103003437367, 1.9013050101301543),
+            (-4.48408167672557, 1.2837175230582591),
+            (-4.135725529496945, 1.0424245922588025),
+            (-3.787320148092281, 0.801202756650925),
+        ],
+        (-3.540098582665545, 1.6502795048069236),
+        3.1772432128041643,
+        5.648331211259511,
+    );
+    check_case(
+        &[
+            (8.392753061310906, 3.9264269214274954),
+            (8.44138420837446, 3.6052613433840808),
+            (8.490322832140343, 3.2841424742895056),
+            (9.374838148283603, 3.750636056586216),
+            (10.259053734470504, 4.2176975128852545),
+        ],
+        (8.991670396915962, 3.7568328617145106),
+        2.661492569322949,
+        5.616702100412527,
+    );
+}
+
 /// A vertex ending a confirmed edge with a disk of Phase 1 through it: where the walk's line
 /// enters that disk at the point where the disk's chain leaves it, the feasible arc is that
 /// point, the disk's contact, and probing it would only read 0. Table I (case 1, ω(v) = 1)
@@ -444,7 +490,7 @@ fn random_case(rng: &mut ChaCha8Rng, t: usize) -> (Family, Polygon, Disk, f64) {
 /// PROBE_DEBUG=1` to trace one, and `PROBE_DUMP_FROM=k` to print the ring near each probe
 /// after the k-th, `PROBE_DUMP_ALL=1` the whole ring).
 #[test]
-#[ignore = "Algorithm 1 fails on about 1.6% of random polygons (see docs/probing.md, Status)"]
+#[ignore = "Algorithm 1 fails on about 1.3% of random polygons (see docs/probing.md, Status)"]
 fn ten_thousand_random_polygons() {
     let trials: usize = std::env::var("PROBE_TRIALS")
         .ok()
