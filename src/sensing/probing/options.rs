@@ -11,7 +11,7 @@
 ///   of a line lies on it. It also sets how far apart the members of a confirmed line must be:
 ///   a vertex hidden between members at distances a and b from a middle one, on a run of
 ///   length L, can tilt the line unseen by up to `tangent`·L/min(a, b), which is kept below
-///   5e-8 × R.
+///   1e-7 × R.
 /// - `contain`: the condense test C_a ⊂ C_b is `|x_a − x_b| + r_a ≤ r_b + contain`. Kept tiny:
 ///   a false positive would assert a wrong contact point.
 /// - `zero`: a reading ≤ this is 0 (the probe point is on ∂P: a vertex, rule 2 of §II.F), and

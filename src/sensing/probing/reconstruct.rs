@@ -379,7 +379,7 @@ const CHORD_MIN: f64 = 1e-6;
 /// At the end of a confirmed line a reading up to this many zero tolerances is the vertex.
 const LINE_END_ZERO: f64 = 3.0;
 /// The largest error (× R) a vertex hidden between the members of a confirmed line may cause.
-const LINE_ERROR: f64 = 5e-8;
+const LINE_ERROR: f64 = 1e-7;
 /// ... and at least this many tangency tolerances apart.
 const SEPARATE: f64 = 1000.0;
 /// A condensed disk's tangent confirms edges only if known to this (radians): below the

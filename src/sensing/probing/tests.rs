@@ -490,7 +490,7 @@ fn random_case(rng: &mut ChaCha8Rng, t: usize) -> (Family, Polygon, Disk, f64) {
 /// PROBE_DEBUG=1` to trace one, and `PROBE_DUMP_FROM=k` to print the ring near each probe
 /// after the k-th, `PROBE_DUMP_ALL=1` the whole ring).
 #[test]
-#[ignore = "Algorithm 1 fails on about 1.3% of random polygons (see docs/probing.md, Status)"]
+#[ignore = "Algorithm 1 fails on about 1.1% of random polygons (see docs/probing.md, Status)"]
 fn ten_thousand_random_polygons() {
     let trials: usize = std::env::var("PROBE_TRIALS")
         .ok()
