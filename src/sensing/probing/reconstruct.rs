@@ -382,6 +382,12 @@ const LINE_END_ZERO: f64 = 3.0;
 const LINE_ERROR: f64 = 1e-7;
 /// ... and at least this many tangency tolerances apart.
 const SEPARATE: f64 = 1000.0;
+/// A disk between members, smaller than its distance to them, forces its contact onto the
+/// line only if they are at least this many tangency tolerances away: a vertex at distance d
+/// from the nearer one can turn by up to τ/d unseen, and 1/20 000 = 5e-5 rad is below the
+/// smallest turn of the near-flat family (2e-4) and of short-edges (5e-5: half the 1e-4 rad
+/// between a doubled pair).
+const TINY_MIDDLE: f64 = 2e4;
 /// A condensed disk's tangent confirms edges only if known to this (radians): below the
 /// smallest turn the near-flat family has (2e-4).
 const ANCHOR_TURN: f64 = 1e-4;
@@ -1667,7 +1673,8 @@ impl Run<'_> {
     /// line tangent to three p-disks"): some member's contact is forced onto the line and the
     /// line is a supporting line there, and a second contact lies on it. Forced are
     /// - a disk with members on both sides of it along the line: its feasible arc is its tangent
-    ///   point alone (the paper's three p-disks);
+    ///   point alone (the paper's three p-disks); a disk smaller than its distance to them
+    ///   needs them `TINY_MIDDLE` tangency tolerances away;
     /// - a known point of ∂P between two known points: a boundary point inside a segment of a
     ///   convex set has the segment on its supporting line (a zero-disk between two disks
     ///   forces nothing: the disks may touch P off the line);
@@ -1701,8 +1708,14 @@ impl Run<'_> {
             let tm = ts[idx];
             let en = &self.e[m];
             if !en.is_point() {
-                ts[..idx].iter().any(|&t| tm - t >= gap)
-                    && ts[idx + 1..].iter().any(|&t| t - tm >= gap)
+                let before = ts[..idx].iter().map(|&t| tm - t).fold(0.0, f64::max);
+                let after = ts[idx + 1..].iter().map(|&t| t - tm).fold(0.0, f64::max);
+                let gap = if en.r < before.min(after) {
+                    gap.max(TINY_MIDDLE * self.tol.tangent)
+                } else {
+                    gap
+                };
+                before >= gap && after >= gap
             } else if (0..idx).any(|b| self.e[run[b]].is_point() && tm - ts[b] >= gap)
                 && (idx + 1..run.len()).any(|a| self.e[run[a]].is_point() && ts[a] - tm >= gap)
             {

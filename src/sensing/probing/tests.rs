@@ -420,6 +420,37 @@ fn a_lone_condensed_tangent_does_not_confirm_a_line_over_a_long_lever() {
     );
 }
 
+/// A disk between two members on a line, smaller than its distance to them, forces its contact
+/// onto the line only to the turn τ/d that a vertex at distance d from the nearer member can
+/// hide (`TINY_MIDDLE`). Trial 8025 of `ten_thousand_random_polygons` (a short-edges 14-gon):
+/// a line was confirmed through a disk of radius 6.2e-8 with a point of the last edge 1.8e-4
+/// before it and a disk of the same size 2.1e-7 after it, across the vertex between them (the
+/// ends of a 1e-4 edge), and the answer had a vertex 8.5e-5 off.
+#[test]
+fn a_tiny_disk_between_members_needs_them_far_enough_away() {
+    check_case(
+        &[
+            (-3.1609481986766625, 7.468713423092281),
+            (-3.1608837455788827, 7.46863696527268),
+            (-2.562852995689886, 7.127167286884539),
+            (-1.8368787997655702, 7.28434812987247),
+            (-1.8367959167588463, 7.284404079914364),
+            (-1.3981069788751295, 8.172664343133135),
+            (-1.6410800087801958, 8.768634049951126),
+            (-1.641145555344226, 8.768709572450659),
+            (-1.715827474472846, 8.845944684487367),
+            (-1.7166597748997399, 8.846716780640064),
+            (-1.7167331293589276, 8.846784744772581),
+            (-2.2485823947625736, 9.102230108005573),
+            (-2.556474502387872, 9.1003010144545),
+            (-2.556573211071325, 9.100284995846488),
+        ],
+        (-2.1249673347444777, 8.298967155626988),
+        3.557399466705488,
+        3.2182172061725223,
+    );
+}
+
 /// A vertex ending a confirmed edge with a disk of Phase 1 through it: where the walk's line
 /// enters that disk at the point where the disk's chain leaves it, the feasible arc is that
 /// point, the disk's contact, and probing it would only read 0. Table I (case 1, ω(v) = 1)
