@@ -1413,13 +1413,12 @@ impl Run<'_> {
     /// condensed tangents if the disk is large enough to fix it (`reliable_tangent`).
     fn make_contact_point(&mut self, i: usize, x: Point, nu: f64, copies: usize) {
         let reliable = self.reliable_tangent(self.e[i].r);
-        let err = self.tangent_error(self.e[i].r);
         let en = &mut self.e[i];
         en.src = Some((en.c, en.r));
         en.c = x;
         en.r = 0.0;
         en.tn.clear();
-        if reliable {
+        if let Some(err) = reliable {
             for _ in 0..copies {
                 en.tn.push((nu, err));
             }
@@ -1451,12 +1450,14 @@ impl Run<'_> {
         (2.0 * self.tol.zero / r).sqrt()
     }
 
-    /// Whether a disk of radius r through a known point fixes its tangent there well enough to
-    /// serve as a supporting line that confirms an edge (the paper's condensed disk, counted
-    /// as two p-disks): a line confirmed through a worse anchor can swallow a vertex that
-    /// turns by less than `tangent_error` (docs/probing.md, Decisions).
-    fn reliable_tangent(&self, r: f64) -> bool {
-        self.tangent_error(r) <= ANCHOR_TURN
+    /// The error of the tangent a disk of radius r fixes at a known point on it
+    /// (`tangent_error`), if small enough for the tangent to serve as a supporting line that
+    /// confirms an edge (the paper's condensed disk, counted as two p-disks): a line confirmed
+    /// through a worse anchor can swallow a vertex that turns by less than that error
+    /// (docs/probing.md, Decisions).
+    fn reliable_tangent(&self, r: f64) -> Option<f64> {
+        let err = self.tangent_error(r);
+        (err <= ANCHOR_TURN).then_some(err)
     }
 
     /// The condense operation (§II.B) on j and k = next(j), and its point analogues. Returns
@@ -1518,8 +1519,7 @@ impl Run<'_> {
                 if self.tangent_error(dr) <= POINT_LINE_TURN {
                     self.add_normal(p, nu);
                 }
-                if self.reliable_tangent(dr) {
-                    let err = self.tangent_error(dr);
+                if let Some(err) = self.reliable_tangent(dr) {
                     self.e[p].tn.push((nu, err));
                 }
                 self.unlink(d);
