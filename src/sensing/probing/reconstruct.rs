@@ -2246,6 +2246,24 @@ impl Run<'_> {
                     };
                     (x, n, k, self.tol.zero, q)
                 }
+                Corner::Meet {
+                    x,
+                    on_i: Piece::In | Piece::Out,
+                    on_k: Piece::In | Piece::Out,
+                    ni,
+                    nk,
+                    ..
+                } if let Some(v) = self.two_lines_vertex(j, k, x, ni, nk) => {
+                    self.e[v].c = x;
+                    self.e[v].vertex = true;
+                    self.add_normal(v, ni);
+                    self.add_normal(v, nk);
+                    if self.debug {
+                        eprintln!("vertex of two lines at ({:.12}, {:.12}), #{v}", x.x, x.y);
+                    }
+                    self.settle(v)?;
+                    continue;
+                }
                 Corner::Meet { x, .. }
                     if (x - self.e[j].c).norm() <= self.tol.point
                         || (self.e[k].is_point() && (x - self.e[k].c).norm() <= self.tol.point) =>
@@ -2385,6 +2403,28 @@ impl Run<'_> {
             return None;
         };
         closed_arc(x0, ni, a0, x1, a1, nk, self.tol.zero).map(|x| (x, ni))
+    }
+
+    /// Where the corner x of points j and k = next(j), j's leaving line ν_i meeting k's arriving
+    /// line ν_k, is a vertex of P: both lines are confirmed edges (joined before j and after
+    /// k), they turn there, and x is within `point` of j or of k, so an edge between the two
+    /// would have to fit between x and that known point. Returns the nearer of j and k, which
+    /// becomes the vertex at x. The known-point case would probe halfway along a line instead,
+    /// read a disk tangent to the other line, take its contact for the next j, and creep
+    /// towards x by halves (trial 1492 of the 10 000: 23 probes, each half as far from x).
+    fn two_lines_vertex(&self, j: usize, k: usize, x: Point, ni: f64, nk: f64) -> Option<usize> {
+        let (ej, ek) = (&self.e[j], &self.e[k]);
+        if !(ej.is_point()
+            && ek.is_point()
+            && turn(ni, nk).abs() > SAME_NORMAL
+            && self.joined_along(self.prev(j), ni)
+            && self.joined_along(k, nk))
+        {
+            return None;
+        }
+        let (dj, dk) = ((x - ej.c).norm(), (x - ek.c).norm());
+        let v = if dj <= dk { j } else { k };
+        (dj.min(dk) <= self.tol.point).then_some(v)
     }
 
     /// Two confirmed edges and a p-disk k between them whose centre lies in the normal cone

@@ -451,6 +451,29 @@ fn a_tiny_disk_between_members_needs_them_far_enough_away() {
     );
 }
 
+/// Two confirmed edges whose lines cross within `point` of a known point make a vertex there
+/// without a probe. Trial 1492 of `ten_thousand_random_polygons` (a near-flat 6-gon): the
+/// edges on either side of a vertex were both confirmed and a zero reading 2.5e-10 from their
+/// crossing ended one of them; the walk probed halfway along a line instead, read a disk
+/// tangent to the other edge, and crept towards the vertex by halves until the budget of 44
+/// ran out. It now takes 21 probes (bound 25).
+#[test]
+fn two_confirmed_lines_crossing_at_a_known_point_make_a_vertex() {
+    check_case(
+        &[
+            (6.353494813436191, -5.837868104626542),
+            (6.2662510528131605, -5.813885023213357),
+            (6.178989242500821, -5.789967698473046),
+            (5.909689950223573, -5.816058488005187),
+            (5.640396010036523, -5.842204460887644),
+            (5.996946215914571, -5.840168527085664),
+        ],
+        (6.057627880820807, -5.823358717048573),
+        1.026278748309853,
+        5.691591467177167,
+    );
+}
+
 /// A vertex ending a confirmed edge with a disk of Phase 1 through it: where the walk's line
 /// enters that disk at the point where the disk's chain leaves it, the feasible arc is that
 /// point, the disk's contact, and probing it would only read 0. Table I (case 1, ω(v) = 1)
