@@ -2248,8 +2248,8 @@ impl Run<'_> {
                 }
                 Corner::Meet {
                     x,
-                    on_i: Piece::In | Piece::Out,
-                    on_k: Piece::In | Piece::Out,
+                    on_i: Piece::Out,
+                    on_k: Piece::In,
                     ni,
                     nk,
                     ..
