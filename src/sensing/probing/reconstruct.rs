@@ -453,6 +453,10 @@ struct Entry {
     tn: smallvec::SmallVec<[(f64, f64); 2]>,
     /// Confirmed vertex.
     vertex: bool,
+    /// For a point: how far off its supporting lines may be, where one is the tangent of a
+    /// disk through it too small to fix it well (`POINT_LINE_TURN`): up to √(2·zero/r). 0
+    /// where every line is exact to rounding.
+    rough: f64,
     /// For a point: the p-disk (centre, radius) that put it there, when there was one: the
     /// probe that read 0 at it (pushed off ∂P by the nudge, radius its reading), or the disk
     /// whose contact it is. The disk's distance to an edge through the point is exact where
@@ -481,6 +485,7 @@ impl Entry {
             zero: 0,
             tn: smallvec::SmallVec::new(),
             vertex: false,
+            rough: 0.0,
             src: None,
             joined: None,
             prev: NIL,
@@ -1483,11 +1488,12 @@ impl Run<'_> {
                 }
                 // One point of ∂P: j keeps the union of what both knew.
                 let tn = std::mem::take(&mut self.e[k].tn);
-                let (zero, vertex, lines, joined) = {
+                let (zero, vertex, lines, joined, rough) = {
                     let b = &self.e[k];
-                    (b.zero, b.vertex, b.lines, b.joined)
+                    (b.zero, b.vertex, b.lines, b.joined, b.rough)
                 };
                 self.e[j].zero += zero;
+                self.e[j].rough = self.e[j].rough.max(rough);
                 self.e[j].tn.extend(tn);
                 self.e[j].vertex |= vertex;
                 if let Some((lo, hi)) = lines {
@@ -1516,8 +1522,10 @@ impl Run<'_> {
                 // The disk's tangent at p is a supporting line, if the disk fixes it at all
                 // (`POINT_LINE_TURN`). Its direction is known only to within √(2·zero/r);
                 // `vertices` refits every edge through its extreme members.
-                if self.tangent_error(dr) <= POINT_LINE_TURN {
+                let err = self.tangent_error(dr);
+                if err <= POINT_LINE_TURN {
                     self.add_normal(p, nu);
+                    self.e[p].rough = self.e[p].rough.max(err);
                 }
                 if let Some(err) = self.reliable_tangent(dr) {
                     self.e[p].tn.push((nu, err));
@@ -1798,6 +1806,20 @@ impl Run<'_> {
         };
         self.make_tangent_point(j, nu);
         self.make_tangent_point(k, nu);
+        // A point whose only lines are rough tangents within their error of the confirmed
+        // line (`rough`) has the line instead: unioned with it, a tangent 3.3e-5 rad off made
+        // a point of an edge a vertex (trial 2428, whose walk then cycled).
+        for i in [j, k] {
+            let en = &mut self.e[i];
+            let within = |a: f64| turn(nu, a).abs() <= en.rough;
+            if !en.vertex
+                && en.rough > 0.0
+                && en.lines.is_some_and(|(lo, hi)| within(lo) && within(hi))
+            {
+                en.lines = None;
+                en.rough = 0.0;
+            }
+        }
         self.add_normal(j, nu);
         self.add_normal(k, nu);
         // A point on the line that is not a vertex has the line as its supporting line: the

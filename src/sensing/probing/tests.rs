@@ -474,6 +474,30 @@ fn two_confirmed_lines_crossing_at_a_known_point_make_a_vertex() {
     );
 }
 
+/// A point whose only supporting line is the tangent of a disk too small to fix it well takes
+/// a confirmed edge through it instead of adding the edge to that tangent: the two differ by
+/// less than the tangent's error, and their union made a point of the edge a vertex. Trial
+/// 27 672 of `ten_thousand_random_polygons` run to 30 000 (a short-edges 8-gon) took 42
+/// probes against the bound of 30; it now takes 28.
+#[test]
+fn a_rough_tangent_gives_way_to_a_confirmed_edge() {
+    check_case(
+        &[
+            (-8.094869475553951, -9.551419804213863),
+            (-8.094904149171004, -9.55132600794383),
+            (-8.09823005055971, -9.542459723078244),
+            (-9.390571080373775, -8.964280784043224),
+            (-9.39066446141424, -8.964316560869152),
+            (-9.924549777650311, -10.350735452134062),
+            (-9.600153732972146, -10.72161737668373),
+            (-9.600071379305726, -10.7216741029882),
+        ],
+        (-9.024251763375108, -9.795978726494289),
+        2.857614079839533,
+        4.968960281611318,
+    );
+}
+
 /// A vertex ending a confirmed edge with a disk of Phase 1 through it: where the walk's line
 /// enters that disk at the point where the disk's chain leaves it, the feasible arc is that
 /// point, the disk's contact, and probing it would only read 0. Table I (case 1, ω(v) = 1)
