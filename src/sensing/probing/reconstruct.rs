@@ -398,6 +398,10 @@ const SRC_FIT: f64 = 4.0;
 const PAIR: f64 = 100.0;
 /// How far (× R) past a measured point a tangent point may lie and still be taken for it.
 const SLIDE: f64 = 1e-5;
+/// How far past k the probe after a vertex placed without a probe goes, as a fraction of the
+/// distance to k's corner ([`Run::past_k_probe`]): at the whole distance the probe lands past
+/// the next vertex often enough to confirm lines across it (docs/probing.md, Decisions).
+const PAST_K: f64 = 0.5;
 
 /// The normal (radians) of the common tangent of two disks, the second d from the first and
 /// dr larger, with both disks on its outer side: d's angle turned back by acos(dr/|d|).
@@ -2296,6 +2300,17 @@ impl Run<'_> {
                     // line arrives on the chord from j, which may cross P: then take j's leaving
                     // line, a supporting line, if j has one. The probe stands off the line
                     // (`probe_off_line`): the line may be a tangent known only roughly.
+                    if let Some((y, u, off)) = self
+                        .past_k_probe(j, k)?
+                        .filter(|p| !last.is_some_and(|l| (l - p.0).norm() <= self.tol.point))
+                    {
+                        if self.debug {
+                            eprintln!("probe past k at ({:.12}, {:.12})", y.x, y.y);
+                        }
+                        last = Some(y);
+                        self.probe_off_line(y, u, off, k)?;
+                        continue;
+                    }
                     let half = 0.5 * (self.e[k].c - self.e[j].c).norm();
                     let (x, n) = match (
                         self.e[k].is_point() && self.e[k].lines.is_none(),
@@ -2425,6 +2440,46 @@ impl Run<'_> {
             return None;
         };
         closed_arc(x0, ni, a0, x1, a1, nk, self.tol.zero).map(|x| (x, ni))
+    }
+
+    /// The known-point case's probe where j is a vertex and k a measured point just past it
+    /// on the next edge: instead of halfway between them, a point past k on the chord from j
+    /// through k, `PAST_K` of the way to k's own corner, standing off the chord by 4·zero
+    /// times that distance over |jk| (the chord's direction is known to zero / |jk|). Beyond
+    /// k the chord cannot enter P (j and k are points of ∂P and P is convex), and a reading
+    /// of the stand-off puts a third point of ∂P on the chord over a long lever, where the
+    /// halfway probe's point would be as close to j as k is. Only where the chord fixes its
+    /// direction to 1e-5 rad (|jk| ≥ 1e5·zero), the point is at least 1e-3 R past k and four
+    /// times |jk|, and it is not the point probed last. Returns the point on the chord, the
+    /// outward unit normal and the stand-off.
+    fn past_k_probe(
+        &self,
+        j: usize,
+        k: usize,
+    ) -> Result<Option<(Point, Vector, f64)>, ProbingError> {
+        let (ej, ek) = (&self.e[j], &self.e[k]);
+        if !(ej.is_point() && ej.vertex && ek.is_point() && ek.zero > 0) {
+            return Ok(None);
+        }
+        let Some((lo, _)) = ek.lines else {
+            return Ok(None);
+        };
+        let d = ek.c - ej.c;
+        let l = d.norm();
+        let dir = d / l;
+        let Corner::Meet { x: y0, .. } = self.corner(k)? else {
+            return Ok(None);
+        };
+        let far = PAST_K * (y0 - ek.c).norm();
+        if far <= 4.0 * l || far < 1e-3 * self.disk.radius || l < 1e5 * self.tol.zero {
+            return Ok(None);
+        }
+        let mut u = Vector::new(dir.y, -dir.x);
+        if u.dot(&self.trig.u(lo)) < 0.0 {
+            u = -u;
+        }
+        let off = (4.0 * self.tol.zero * far / l).max(self.tol.nudge);
+        Ok(Some((ek.c + far * dir, u, off)))
     }
 
     /// Where the corner x of points j and k = next(j), j's leaving line ν_i meeting k's arriving

@@ -498,6 +498,25 @@ fn a_rough_tangent_gives_way_to_a_confirmed_edge() {
     );
 }
 
+/// After a vertex placed without a probe and a zero reading just past it on the next edge,
+/// the walk probes past that reading along the chord from the vertex, not halfway between
+/// the two. Trial 2449 of `ten_thousand_random_polygons` (a triangle): the halfway probe,
+/// 1.7e-5 from the vertex, added nothing the two points did not know, and the run took 15
+/// probes against the bound of 14.5. It now takes 14.
+#[test]
+fn after_a_placed_vertex_the_walk_probes_past_its_first_zero_reading() {
+    check_case(
+        &[
+            (-1.086174550624679, 5.606987569095452),
+            (-0.9283714428199474, 5.882820759151885),
+            (-1.8776335114991802, 5.5105564478762625),
+        ],
+        (-1.297393168314602, 5.666788258707867),
+        1.048324738625415,
+        0.7267624046924552,
+    );
+}
+
 /// A vertex ending a confirmed edge with a disk of Phase 1 through it: where the walk's line
 /// enters that disk at the point where the disk's chain leaves it, the feasible arc is that
 /// point, the disk's contact, and probing it would only read 0. Table I (case 1, ω(v) = 1)
