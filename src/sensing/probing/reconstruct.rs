@@ -2280,8 +2280,8 @@ impl Run<'_> {
                     nk,
                     ..
                 } if let Some(v) = self.two_lines_vertex(j, k, x, ni, nk) => {
+                    // The two normals turn by more than SAME_NORMAL: add_normal makes v a vertex.
                     self.e[v].c = x;
-                    self.e[v].vertex = true;
                     self.add_normal(v, ni);
                     self.add_normal(v, nk);
                     if self.debug {
@@ -2466,12 +2466,16 @@ impl Run<'_> {
         };
         let d = ek.c - ej.c;
         let l = d.norm();
+        // The cheap test first: k's corner is computed only for a chord long enough.
+        if l < 1e5 * self.tol.zero {
+            return Ok(None);
+        }
         let dir = d / l;
         let Corner::Meet { x: y0, .. } = self.corner(k)? else {
             return Ok(None);
         };
         let far = PAST_K * (y0 - ek.c).norm();
-        if far <= 4.0 * l || far < 1e-3 * self.disk.radius || l < 1e5 * self.tol.zero {
+        if far <= 4.0 * l || far < 1e-3 * self.disk.radius {
             return Ok(None);
         }
         let mut u = Vector::new(dir.y, -dir.x);
