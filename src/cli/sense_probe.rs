@@ -82,6 +82,11 @@ pub struct SenseProbeArgs {
     /// `query-only` (a baseline: Phase 1's choice until every edge is confirmed).
     #[arg(long, value_enum, default_value_t = StrategyArg::Paper)]
     strategy: StrategyArg,
+    /// Stop when the walk answers. By default the probes left under 3.5n + k + 2 audit the
+    /// answer: they test the stretches of edges beside near-flat vertices that no reading saw,
+    /// and place a vertex hidden there (`audit_probes` in the JSON).
+    #[arg(long)]
+    no_audit: bool,
     /// Write a figure like the paper's Fig. 1 (disks, ∂R, Q, the confirmed polygon) to FILE.
     /// When the run stops without an answer, the figure shows the run where it stopped (a
     /// probe that landed inside the part as a red cross), and the exit code is 1.
@@ -176,6 +181,7 @@ pub fn run(a: &SenseProbeArgs, g: &Globals) -> Result<Outcome, CliError> {
             StrategyArg::QueryOnly => Strategy::QueryOnly,
         },
         figure_at: a.figure_at,
+        audit: !a.no_audit,
     };
     let mut oracle = NoisyOracle::new(PolygonOracle::new(placed.clone()), a.noise, a.seed);
     let mut doc = json!({
@@ -191,14 +197,16 @@ pub fn run(a: &SenseProbeArgs, g: &Globals) -> Result<Outcome, CliError> {
             doc["bound"] = json!(r.bound);
             doc["acute"] = json!(r.acute);
             doc["phase1_probes"] = json!(r.phase1_probes);
+            doc["audit_probes"] = json!(r.audit_probes);
             doc["vertices"] = Value::Array(r.vertices.iter().map(|v| json!([v.x, v.y])).collect());
             text += &format!(
-                "reconstructed a {}-gon ({} acute) with {} probes (bound 3.5n + k + 2 = {}; {} in phase 1)\n",
+                "reconstructed a {}-gon ({} acute) with {} probes (bound 3.5n + k + 2 = {}; {} in phase 1, {} in the audit)\n",
                 r.vertices.len(),
                 r.acute,
                 r.count(),
                 r.bound,
-                r.phase1_probes
+                r.phase1_probes,
+                r.audit_probes
             );
             for v in &r.vertices {
                 text += &format!("  vertex {:.6}, {:.6}\n", v.x, v.y);

@@ -43,6 +43,9 @@ struct ProbeRun {
     /// Algorithm 1 only: probes of the baseline strategy (`Strategy::QueryOnly`) on the same
     /// polygon, disk and first probe, or `None` when it stopped with a typed error.
     baseline: Option<usize>,
+    /// Algorithm 1 only: probes of the audit among `probes` (`ProbeOptions::audit`).
+    #[serde(default)]
+    audit: Option<usize>,
 }
 
 /// Algorithm 1 on one polygon of `fam` with about `n` vertices, everything drawn from `rng`.
@@ -78,6 +81,7 @@ fn reconstruct_run(rng: &mut ChaCha8Rng, fam: Family, n: usize) -> ProbeRun {
         probes,
         wrong,
         baseline,
+        audit: result.as_ref().map(|r| r.audit_probes),
     }
 }
 
@@ -111,6 +115,7 @@ fn identify_run(rng: &mut ChaCha8Rng, m: usize) -> ProbeRun {
         wrong: id
             .is_some_and(|id| id.index != pick && !id.consistent.iter().any(|(i, _)| *i == pick)),
         baseline: None,
+        audit: None,
     }
 }
 
@@ -165,6 +170,12 @@ fn run(p: &ExperimentParams) -> Result<ExperimentResult, ExperimentError> {
                 } else {
                     json!(answered.iter().sum::<usize>() as f64 / answered.len() as f64)
                 };
+                let audits: Vec<usize> = mine.iter().filter_map(|r| r.audit).collect();
+                let audit_mean = if audits.is_empty() {
+                    Value::Null
+                } else {
+                    json!(audits.iter().sum::<usize>() as f64 / audits.len() as f64)
+                };
                 let mean_n = mine.iter().map(|r| r.n).sum::<usize>() as f64 / trials as f64;
                 rows.push(json!({
                     "algorithm": "1",
@@ -181,6 +192,7 @@ fn run(p: &ExperimentParams) -> Result<ExperimentResult, ExperimentError> {
                     "lower_bound_2n": 2.0 * mean_n,
                     "baseline_failed": mine.iter().filter(|r| r.baseline.is_none()).count(),
                     "baseline_mean": baseline_mean,
+                    "audit_mean": audit_mean,
                 }));
             }
             Case::Identify(m) => rows.push(json!({
@@ -204,6 +216,7 @@ fn run(p: &ExperimentParams) -> Result<ExperimentResult, ExperimentError> {
             "bound: the largest 3.5n + k + 2 over the trials (Theorem IV.9); over_bound counts runs above their own polygon's bound".into(),
             "lower_bound_2n: a reading is one number and a convex n-gon has 2n degrees of freedom, so no strategy uses fewer than 2n probes in general".into(),
             "failed: runs that stopped with a typed error; wrong: runs that answered with vertices more than 1e-7 of the polygon's size from the true ones (Algorithm 1) or named a member that is not the probed one (Algorithm 2)".into(),
+            "audit_mean: of the probes of the runs that answered, how many the audit took on average (the probes left under 3.5n + k + 2 once the walk answered, testing edges beside near-flat vertices; counted in min, mean and max)".into(),
             "baseline_failed, baseline_mean: the same polygons with Strategy::QueryOnly, Phase 1's choice of query points until every edge is confirmed (no Phase 2 walk), same budget".into(),
         ],
     })

@@ -7,6 +7,7 @@
 //! Readings come through [`ProbeOracle`], so the same code probes a plain polygon
 //! ([`PolygonOracle`]) and the live simulator.
 
+mod audit;
 mod disk;
 mod error;
 mod families;

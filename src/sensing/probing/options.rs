@@ -99,6 +99,10 @@ pub struct ProbeOptions {
     /// ring has settled, instead of at the end (`None`), for a picture of the run under way:
     /// at the end ∂R is the polygon itself and Q its vertices.
     pub figure_at: Option<usize>,
+    /// Audit Algorithm 1's answer with the probes left under 3.5n + k + 2 (default on): test
+    /// the stretches of edges beside near-flat vertices that no member saw, and place a vertex
+    /// hidden there (docs/probing.md, Decisions). Off, a run stops when the walk answers.
+    pub audit: bool,
 }
 
 /// How [`super::reconstruct`] chooses its probes.
@@ -124,6 +128,7 @@ impl Default for ProbeOptions {
             verify: true,
             strategy: Strategy::Paper,
             figure_at: None,
+            audit: true,
         }
     }
 }

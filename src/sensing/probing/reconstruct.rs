@@ -30,6 +30,7 @@
 //! (a point of the query set Q, §II.F; in Q* unless it is the crossing of two circles), or, if
 //! chain(i) leaves D first, the arc of ∂D between the two chains (a *gap*, whose exit is in Q).
 
+use super::audit;
 use super::{Disk, ProbeOptions, ProbeOracle, ProbeRecord, ProbingError, Strategy, Tolerances};
 use crate::geometry::{cross, Containment, ConvexPolygon, Point, Vector};
 use std::f64::consts::{PI, TAU};
@@ -47,6 +48,9 @@ pub struct Reconstruction {
     pub bound: f64,
     /// Probes made in Phase 1 (until the first edge was confirmed).
     pub phase1_probes: usize,
+    /// Probes the audit took after the walk answered ([`ProbeOptions::audit`]), counted in
+    /// [`Reconstruction::probes`] too.
+    pub audit_probes: usize,
     /// A snapshot of the final state for figures: the cp-disks and query points.
     pub figure: FigureState,
 }
@@ -249,6 +253,9 @@ pub fn reconstruct_traced(
         ts_buf: std::cell::RefCell::new(Vec::new()),
         tangents: tangent_memo(MEMO_MIN_BITS),
         epoch: 0,
+        answer: Default::default(),
+        audit: opts.audit && opts.strategy != Strategy::QueryOnly,
+        audit_probes: 0,
     };
     let outcome = run.go(opts.start_angle).and_then(|v| {
         if opts.verify {
@@ -272,6 +279,7 @@ pub fn reconstruct_traced(
         bound: probe_bound(vertices.len(), acute),
         acute,
         phase1_probes: run.phase1,
+        audit_probes: run.audit_probes,
         figure: run.snapshot.take().unwrap_or_else(|| run.figure()),
         probes: std::mem::take(&mut run.probes),
         vertices,
@@ -402,6 +410,16 @@ const SLIDE: f64 = 1e-5;
 /// distance to k's corner ([`Run::past_k_probe`]): at the whole distance the probe lands past
 /// the next vertex often enough to confirm lines across it (docs/probing.md, Decisions).
 const PAST_K: f64 = 0.5;
+/// The audit (`audit.rs`) tests the edges beside a vertex that turns by less than this (rad)...
+const AUDIT_TURN: f64 = 2e-3;
+/// ... whose longest stretch without a member is more than this fraction of the edge ...
+const AUDIT_GAP: f64 = 0.5;
+/// ... from a point this fraction of the stretch out from its middle; a reading short of the
+/// answer's distance by more than this many `zero` finds a hidden vertex ...
+const AUDIT_STANDOFF: f64 = 0.25;
+const AUDIT_SHORT: f64 = 4.0;
+/// ... and the repaired polygon must explain every reading to this many `zero`.
+const AUDIT_FIT: f64 = 4.0;
 
 /// The normal (radians) of the common tangent of two disks, the second d from the first and
 /// dr larger, with both disks on its outer side: d's angle turned back by acos(dr/|d|).
@@ -831,6 +849,12 @@ struct Run<'o> {
     ts_buf: std::cell::RefCell<Vec<f64>>,
     /// Bumped whenever [`Run::settle`] starts or changes the ring; see `Entry::no_line`.
     epoch: u64,
+    /// The ring in order and the positions of the answer's vertices in it, as the last call
+    /// of [`Run::vertices`] found them (for the audit).
+    answer: std::cell::RefCell<(Vec<usize>, Vec<usize>)>,
+    /// Whether to audit the answer ([`ProbeOptions::audit`]), and the probes it took.
+    audit: bool,
+    audit_probes: usize,
 }
 
 impl Run<'_> {
@@ -1013,7 +1037,142 @@ impl Run<'_> {
         if self.baseline {
             return self.vertices();
         }
-        self.phase2()
+        let vs = self.phase2()?;
+        self.audit(vs)
+    }
+
+    /// The audit (`audit.rs`): with the probes left under 3.5n + k + 2 for the answer's n and
+    /// k, tests the unseen stretches of the edges beside near-flat vertices, most at risk
+    /// first, and places a vertex the walk hid there in place of the known point it took for
+    /// that vertex. O(n) without a finding; each repair checks the new polygon against every
+    /// reading.
+    fn audit(&mut self, mut vs: Vec<Point>) -> Result<Vec<Point>, ProbingError> {
+        let m = vs.len();
+        let bound = probe_bound(m, acute_angles(&vs));
+        if !self.audit || m < 3 || (self.probes.len() + 1) as f64 > bound {
+            return Ok(vs);
+        }
+        let (ring, breaks) = std::mem::take(&mut *self.answer.borrow_mut());
+        if breaks.len() != m {
+            return Ok(vs);
+        }
+        let turn_at = |t: usize| {
+            let (a, b, c) = (vs[(t + m - 1) % m], vs[t], vs[(t + 1) % m]);
+            let (d1, d2) = (b - a, c - b);
+            cross(&d1, &d2).atan2(d1.dot(&d2)).abs()
+        };
+        let mut suspects = Vec::new();
+        let mut ts = Vec::new();
+        for t in 0..m {
+            if turn_at(t).min(turn_at((t + 1) % m)) >= AUDIT_TURN {
+                continue;
+            }
+            let (a, b) = (vs[t], vs[(t + 1) % m]);
+            let l = (b - a).norm();
+            if l <= 0.0 {
+                continue;
+            }
+            let dir = (b - a) / l;
+            ts.clear();
+            let (mut q, end) = (breaks[t], breaks[(t + 1) % m]);
+            loop {
+                ts.push(dir.dot(&(self.e[ring[q]].c - a)));
+                if q == end {
+                    break;
+                }
+                q = (q + 1) % ring.len();
+            }
+            let st = audit::unseen_stretch(&mut ts, l);
+            if st.hi - st.lo > AUDIT_GAP * l {
+                suspects.push((st.risk(self.tol.tangent), t, st));
+            }
+        }
+        suspects.sort_by(|x, y| y.0.total_cmp(&x.0));
+        'edges: for (_, t, st) in suspects {
+            let (ta, tb) = (t, (t + 1) % m);
+            let (a, b) = (vs[ta], vs[tb]);
+            let l = (b - a).norm();
+            let dir = (b - a) / l;
+            let out = Vector::new(dir.y, -dir.x);
+            // The end with the thinner cluster of members is the known point taken for a
+            // vertex; the hidden vertex lies back along its other edge's line.
+            let spur_after = st.spread_after <= st.spread_before;
+            let (spur_i, fixed, back) = if spur_after {
+                (tb, a, (b - vs[(tb + 1) % m]).normalize())
+            } else {
+                (ta, b, (a - vs[(ta + m - 1) % m]).normalize())
+            };
+            let spur = vs[spur_i];
+            let (mut lo, mut hi) = (st.lo, st.hi);
+            let mut found = false;
+            loop {
+                if (self.probes.len() + 1) as f64 > bound {
+                    break 'edges;
+                }
+                let g = hi - lo;
+                let x0 = a + (lo + 0.5 * g) * dir;
+                let x = x0 + (AUDIT_STANDOFF * g + self.tol.nudge) * out;
+                let poly = ConvexPolygon::new(vs.clone()).map_err(|e| self.bad(e.to_string()))?;
+                let expect = poly.boundary_distance(&x);
+                let f = self.read(x, out)?;
+                self.audit_probes += 1;
+                if self.debug {
+                    eprintln!(
+                        "audit edge {t}: stretch {g:e}, expected {expect:e}, read {f:e} ({:e} short)",
+                        expect - f
+                    );
+                }
+                if expect - f <= AUDIT_SHORT * self.tol.zero {
+                    // What the edge says there is true: nothing hides in the stretch, or the
+                    // hidden vertex is past the last foot found.
+                    if found {
+                        return Err(self.bad("an audit reading contradicts the one before"));
+                    }
+                    continue 'edges;
+                }
+                found = true;
+                let limit = (fixed - spur).norm();
+                let tol = AUDIT_SHORT * self.tol.zero;
+                match audit::hidden_vertex(x, f, fixed, spur, back, limit, tol) {
+                    audit::Hidden::Beyond { foot } => {
+                        // Narrow the stretch to the part between the fixed end and the foot.
+                        let sf = dir.dot(&(foot - a)).clamp(lo, hi);
+                        if spur_after {
+                            hi = sf;
+                        } else {
+                            lo = sf;
+                        }
+                        if hi - lo <= self.tol.point {
+                            return Err(self.bad("the audit could not place a hidden vertex"));
+                        }
+                    }
+                    audit::Hidden::At(w) => {
+                        let mut cand = vs.clone();
+                        cand[spur_i] = w;
+                        self.explains_readings(
+                            &cand,
+                            AUDIT_FIT * self.tol.zero,
+                            "the audit's repaired polygon is not convex",
+                            "the audit's repaired polygon",
+                        )?;
+                        if self.debug {
+                            eprintln!(
+                                "audit: vertex {spur_i} moves {:e} to ({:.15}, {:.15})",
+                                (w - spur).norm(),
+                                w.x,
+                                w.y
+                            );
+                        }
+                        vs = cand;
+                        continue 'edges;
+                    }
+                    audit::Hidden::None => {
+                        return Err(self.bad("an audit reading is explained by no hidden vertex"))
+                    }
+                }
+            }
+        }
+        Ok(vs)
     }
 
     // ---------------------------------------------------------------- geometry of ∂R
@@ -2654,6 +2813,7 @@ impl Run<'_> {
                 }
                 vs.push(v);
             }
+            *self.answer.borrow_mut() = (ring, breaks);
             return Ok(vs);
         }
     }
@@ -2662,9 +2822,26 @@ impl Run<'_> {
     /// (to `inconsistent`); otherwise the run reports [`ProbingError::Inconsistent`] instead of
     /// a wrong polygon. O(n) per probe.
     fn check_against_readings(&self, vs: &[Point]) -> Result<(), ProbingError> {
+        self.explains_readings(
+            vs,
+            self.tol.inconsistent,
+            "the confirmed vertices do not form a convex polygon",
+            "the reconstructed polygon",
+        )
+    }
+
+    /// Whether `vs` is convex and explains every reading to within `tol`; else
+    /// [`ProbingError::Inconsistent`], saying `not_convex` or naming the polygon as `subject`.
+    fn explains_readings(
+        &self,
+        vs: &[Point],
+        tol: f64,
+        not_convex: &str,
+        subject: &str,
+    ) -> Result<(), ProbingError> {
         let poly = ConvexPolygon::new(vs.to_vec()).map_err(|e| ProbingError::Inconsistent {
             probes: self.probes.len(),
-            what: format!("the confirmed vertices do not form a convex polygon ({e})"),
+            what: format!("{not_convex} ({e})"),
         })?;
         for pr in &self.probes {
             // Signed distance, so that a probe rounding onto the wrong side of ∂P compares well.
@@ -2674,11 +2851,11 @@ impl Run<'_> {
             } else {
                 b
             };
-            if (d - pr.reading).abs() > self.tol.inconsistent {
+            if (d - pr.reading).abs() > tol {
                 return Err(ProbingError::Inconsistent {
                     probes: self.probes.len(),
                     what: format!(
-                        "the reconstructed polygon is at {d} from probe {} but it read {}",
+                        "{subject} is at {d} from probe {} but it read {}",
                         pr.index, pr.reading
                     ),
                 });

@@ -474,6 +474,71 @@ fn two_confirmed_lines_crossing_at_a_known_point_make_a_vertex() {
     );
 }
 
+/// The audit finds a vertex hidden in an edge's unseen stretch and puts it in place of the
+/// known point taken for it. Trial 8421 of `ten_thousand_random_polygons` (a short-edges
+/// 8-gon): the walk confirmed the chord from v0 across v1 (turning by 7.4e-4 after an edge
+/// 1e-4 long) to a zero reading 2.6e-4 along the next edge, through a pair of zero readings
+/// 6e-9 apart at v0 and that point alone, and answered 8 vertices with that point for v1. The
+/// audit's first reading touches the next edge's line (so v1 lies nearer v0), its second the
+/// edge v0v1, which places v1. The run then takes 29 probes, within the bound of 32.
+#[test]
+fn the_audit_places_a_vertex_hidden_beside_a_short_edge() {
+    check_case(
+        &[
+            (5.930271607143475, 6.738040092741509),
+            (5.930299439742489, 6.737944044074555),
+            (5.930685904593843, 6.7366140712711005),
+            (6.617287231117601, 6.054441779337921),
+            (6.6173834201127635, 6.054414435651241),
+            (7.185334920629432, 6.060685912034136),
+            (7.848473790834656, 6.728554877991473),
+            (7.848502562364133, 6.728650649589994),
+        ],
+        (6.738529859567299, 6.479918232836491),
+        1.3095580546960934,
+        3.443202132674577,
+    );
+}
+
+/// Trial 4291 (a near-flat 25-gon): a zero reading 1e-4 before v9 (turning by 2.6e-4) was
+/// taken for it, with the chord from there to v10 as the next edge; of the audit's eight
+/// probes, the one in the middle of that chord reads 1.3e-8 short and places v9 to 3e-12.
+#[test]
+fn the_audit_places_a_near_flat_vertex_hidden_under_a_chord() {
+    check_case(
+        &[
+            (-2.0472086120868034, -8.308912357024347),
+            (-2.0242317221254558, -8.28859593925554),
+            (-2.0012718994171896, -8.268260235568244),
+            (-1.9006854978148138, -8.13556003350305),
+            (-1.8001562567618379, -8.002816523270832),
+            (-1.7503238388167928, -7.6879029169560615),
+            (-1.700709417850126, -7.372954891795454),
+            (-1.7019272550799527, -7.366055499188623),
+            (-1.7031477813662754, -7.359156581777468),
+            (-1.7322186992660558, -7.260029506369716),
+            (-1.7613156268415304, -7.160910062504764),
+            (-1.7969706496888993, -7.090346165460755),
+            (-1.8326486497742418, -7.019793883214223),
+            (-1.8424877476799377, -7.004282668362583),
+            (-1.8523351997359974, -6.988776755884588),
+            (-2.5786381420271622, -6.871200753280591),
+            (-3.3050332831229845, -6.75419571338265),
+            (-3.3845384924168833, -6.832588365793522),
+            (-3.4640088338574353, -6.911016365182775),
+            (-3.545011891989282, -7.0539963694597985),
+            (-3.625959546613378, -7.1970077475408),
+            (-3.6539692239127053, -7.319823772244458),
+            (-3.6818911591659553, -7.44265977461402),
+            (-3.370198028514549, -7.95576130398875),
+            (-3.058005733053181, -8.468559273755131),
+        ],
+        (-2.444595727559177, -7.444846538375149),
+        2.668046324542613,
+        3.552034745808619,
+    );
+}
+
 /// A point whose only supporting line is the tangent of a disk too small to fix it well takes
 /// a confirmed edge through it instead of adding the edge to that tangent: the two differ by
 /// less than the tangent's error, and their union made a point of the edge a vertex. Trial
@@ -580,14 +645,14 @@ fn random_case(rng: &mut ChaCha8Rng, t: usize) -> (Family, Polygon, Disk, f64) {
 /// ones): every run matches the true polygon to 1e-7 of its size, stays within 3.5n + k + 2
 /// probes and never probes inside. Prints the failures by family and kind.
 ///
-/// Known failing (docs/probing.md, "Status"): about one run in sixty fails, most of them in the
-/// near-flat family. Run with
+/// Known failing (docs/probing.md, "Status"): about one run in 125 fails, most of them in the
+/// near-flat and short-edges families. Run with
 /// `cargo test --release --lib sensing::probing::tests::ten_thousand_random_polygons -- --ignored --exact --nocapture`
 /// (`PROBE_TRIALS=n` for fewer, `PROBE_ALL=1` to list every failure, `PROBE_TRIAL=i
 /// PROBE_DEBUG=1` to trace one, and `PROBE_DUMP_FROM=k` to print the ring near each probe
 /// after the k-th, `PROBE_DUMP_ALL=1` the whole ring).
 #[test]
-#[ignore = "Algorithm 1 fails on about 1.1% of random polygons (see docs/probing.md, Status)"]
+#[ignore = "Algorithm 1 fails on about 0.8% of random polygons (see docs/probing.md, Status)"]
 fn ten_thousand_random_polygons() {
     let trials: usize = std::env::var("PROBE_TRIALS")
         .ok()

@@ -1,0 +1,207 @@
+//! The audit of Algorithm 1's answer: a numerical safeguard the paper does not need.
+//!
+//! With exact tests, three p-disks tangent to one line prove an edge (§II.F). With tolerances,
+//! members of a line that sit in two tight clusters at its ends prove much less: between the
+//! clusters, ∂P may rise above the line by up to `tangent` × (stretch ÷ cluster spread), enough
+//! to hide a vertex that turns by a few 1e-4 rad. The walk then takes a known point of ∂P just
+//! past that vertex for the vertex itself and returns the right number of vertices, one of them
+//! up to 3e-4 from the truth, with every reading still explained to 1e-10 (docs/probing.md,
+//! "The audit"). Once the walk has answered, the probes left under 3.5n + k + 2 test the
+//! stretches most at risk, each from outside its middle; a reading short of the answer's
+//! distance shows the hidden vertex, which one more reading places.
+//!
+//! This module holds the geometry; [`super::reconstruct`] takes the probes.
+
+use crate::geometry::{Point, Vector};
+
+/// The longest stretch of an edge with no member on it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(super) struct Stretch {
+    /// Where it starts and ends, as distances along the edge from its first vertex.
+    pub lo: f64,
+    pub hi: f64,
+    /// How far the members before `lo` and after `hi` spread along the edge.
+    pub spread_before: f64,
+    pub spread_after: f64,
+}
+
+impl Stretch {
+    /// How far ∂P could rise above the edge unseen in the middle of the stretch, for members
+    /// each known to within `tangent` of the line: the line may leave the better spread
+    /// cluster tilted by 2·tangent/spread and run on over the stretch.
+    pub fn risk(&self, tangent: f64) -> f64 {
+        let spread = self.spread_before.max(self.spread_after);
+        if spread > 0.0 {
+            tangent * (self.hi - self.lo) / spread
+        } else {
+            f64::INFINITY
+        }
+    }
+}
+
+/// The longest stretch without a member along an edge of length `l`, from the members'
+/// distances along it (the two vertices count as members at 0 and `l`; each distance is
+/// clamped to the edge). Sorts `ts`.
+pub(super) fn unseen_stretch(ts: &mut Vec<f64>, l: f64) -> Stretch {
+    for t in ts.iter_mut() {
+        *t = t.clamp(0.0, l);
+    }
+    ts.push(0.0);
+    ts.push(l);
+    ts.sort_by(f64::total_cmp);
+    let k = (0..ts.len() - 1)
+        .max_by(|&a, &b| (ts[a + 1] - ts[a]).total_cmp(&(ts[b + 1] - ts[b])))
+        .unwrap_or(0);
+    Stretch {
+        lo: ts[k],
+        hi: ts[k + 1],
+        spread_before: ts[k] - ts[0],
+        spread_after: ts[ts.len() - 1] - ts[k + 1],
+    }
+}
+
+/// Distance from x to the segment [a, b].
+pub(super) fn segment_distance(x: Point, a: Point, b: Point) -> f64 {
+    let d = b - a;
+    let l2 = d.norm_squared();
+    let t = if l2 > 0.0 {
+        ((x - a).dot(&d) / l2).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    (x - (a + t * d)).norm()
+}
+
+/// What one reading says about a vertex hidden between `fixed` and `spur`, two points of ∂P,
+/// when ∂P leaves `spur` backwards along a known line (unit direction `back`, away from the
+/// next vertex) and runs straight from the hidden vertex w = spur + s·back to `fixed`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(super) enum Hidden {
+    /// The reading's disk is tangent to the known line at `foot`: w lies beyond it, and this
+    /// reading places it no better.
+    Beyond { foot: Point },
+    /// The only w (0 < s ≤ `limit`) whose boundary fixed → w → spur is at the reading's
+    /// distance from x.
+    At(Point),
+    /// No such w: the hypothesis does not explain the reading.
+    None,
+}
+
+/// Solves for the hidden vertex of [`Hidden`] from the reading `f` at x; `tol` is how close
+/// to tangency the disk must come to the known line to touch it. The boundary fixed → w →
+/// spur encloses more as s grows (w moves out along the line), so its distance to x only
+/// falls: bisection on s.
+pub(super) fn hidden_vertex(
+    x: Point,
+    f: f64,
+    fixed: Point,
+    spur: Point,
+    back: Vector,
+    limit: f64,
+    tol: f64,
+) -> Hidden {
+    // Tangent to the known line, on its part behind spur: w is past the foot.
+    let along = (x - spur).dot(&back);
+    let off = (x - spur - along * back).norm();
+    if along > 0.0 && (off - f).abs() <= tol {
+        return Hidden::Beyond {
+            foot: spur + along * back,
+        };
+    }
+    let h = |s: f64| {
+        let w = spur + s * back;
+        segment_distance(x, fixed, w).min(segment_distance(x, w, spur))
+    };
+    if h(limit) > f {
+        return Hidden::None;
+    }
+    let (mut lo, mut hi) = (0.0, limit);
+    if h(lo) <= f {
+        return Hidden::None;
+    }
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if mid <= lo || mid >= hi {
+            break;
+        }
+        if h(mid) > f {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    Hidden::At(spur + 0.5 * (lo + hi) * back)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::pt;
+
+    #[test]
+    fn the_longest_unseen_stretch_and_the_spread_on_each_side() {
+        let mut ts = vec![0.25, 0.5e-8, 1e-8, 0.3];
+        let s = unseen_stretch(&mut ts, 1.0);
+        assert_eq!((s.lo, s.hi), (0.3, 1.0));
+        assert_eq!(s.spread_before, 0.3);
+        assert_eq!(s.spread_after, 0.0);
+        // A tight pair at one end and a lone member at the other: the line's tilt is free.
+        let mut ts = vec![1e-8, 2e-8];
+        let s = unseen_stretch(&mut ts, 1e-3);
+        assert_eq!((s.lo, s.hi), (2e-8, 1e-3));
+        assert!((s.risk(2e-11) - 2e-11 * (1e-3 - 2e-8) / 2e-8).abs() < 1e-18);
+    }
+
+    /// A hidden vertex placed by hand: the boundary runs from fixed (0, 0) to w = (1, 0.01)
+    /// and on along the known line to spur = (2, 0.03) (slope 0.02, so w turns by 0.01 rad),
+    /// below the chord fixed → spur, on the side the readings come from. A reading from a
+    /// point below the first edge is its distance to that edge (closed form); solving from it
+    /// gives w back.
+    #[test]
+    fn one_reading_on_the_hidden_edge_places_the_hidden_vertex() {
+        let (fixed, w, spur) = (pt(0.0, 0.0), pt(1.0, 0.01), pt(2.0, 0.03));
+        let back = (w - spur).normalize();
+        let x = pt(0.5, -0.2);
+        // The edge fixed → w has outward unit normal (0.01, −1)/|·|.
+        let n = Vector::new(0.01, -1.0).normalize();
+        let f = n.dot(&(x - fixed));
+        match hidden_vertex(x, f, fixed, spur, back, 2.0, 1e-12) {
+            Hidden::At(got) => assert!((got - w).norm() < 1e-9, "{got:?}"),
+            other => panic!("{other:?}"),
+        }
+        // From below the known line's part, the reading only bounds w.
+        let x = pt(1.6, -0.3);
+        let m = Vector::new(0.02, -1.0).normalize();
+        let f = m.dot(&(x - spur));
+        assert!(segment_distance(x, fixed, w) > f);
+        match hidden_vertex(x, f, fixed, spur, back, 2.0, 1e-12) {
+            Hidden::Beyond { foot } => {
+                assert!((foot - (x - f * m)).norm() < 1e-12);
+                assert!((foot - spur).norm() < (w - spur).norm());
+            }
+            other => panic!("{other:?}"),
+        }
+        // A reading farther than the chord fixed → spur is explained by no hidden vertex.
+        let x = pt(1.0, -0.5);
+        let f = segment_distance(x, fixed, spur) + 0.01;
+        assert_eq!(
+            hidden_vertex(x, f, fixed, spur, back, 2.0, 1e-12),
+            Hidden::None
+        );
+    }
+
+    /// The vertex at a corner of the chain is found too: a reading from inside the hidden
+    /// vertex's normal cone is its distance to w.
+    #[test]
+    fn a_reading_that_touches_the_hidden_vertex_itself_places_it() {
+        let (fixed, w, spur) = (pt(0.0, 0.0), pt(1.0, 0.0), pt(2.0, 0.5));
+        let back = (w - spur).normalize();
+        // Between the outward normals (0, −1) and (0.5, −1)/|·| at w.
+        let x = w + 0.3 * Vector::new(0.1, -1.0).normalize();
+        let f = (x - w).norm();
+        match hidden_vertex(x, f, fixed, spur, back, 3.0, 1e-12) {
+            Hidden::At(got) => assert!((got - w).norm() < 1e-9, "{got:?}"),
+            other => panic!("{other:?}"),
+        }
+    }
+}
