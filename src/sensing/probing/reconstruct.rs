@@ -420,6 +420,10 @@ const AUDIT_STANDOFF: f64 = 0.25;
 const AUDIT_SHORT: f64 = 4.0;
 /// ... and the repaired polygon must explain every reading to this many `zero`.
 const AUDIT_FIT: f64 = 4.0;
+/// Suspects are ranked by their *reach*: how far (× R) from the known point taken for a
+/// vertex a vertex hidden in the stretch could lie, the tilt the members allow over the turn
+/// at that point. Below this reach, no probe.
+const AUDIT_MIN_REACH: f64 = 3e-8;
 
 /// The normal (radians) of the common tangent of two disks, the second d from the first and
 /// dr larger, with both disks on its outer side: d's angle turned back by acos(dr/|d|).
@@ -1084,7 +1088,15 @@ impl Run<'_> {
             }
             let st = audit::unseen_stretch(&mut ts, l);
             if st.hi - st.lo > AUDIT_GAP * l {
-                suspects.push((st.risk(self.tol.tangent), t, st));
+                let spur = if st.spread_after <= st.spread_before {
+                    (t + 1) % m
+                } else {
+                    t
+                };
+                let reach = st.risk(self.tol.tangent) / (turn_at(spur) * self.disk.radius);
+                if reach >= AUDIT_MIN_REACH {
+                    suspects.push((reach, t, st));
+                }
             }
         }
         suspects.sort_by(|x, y| y.0.total_cmp(&x.0));
