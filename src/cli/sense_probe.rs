@@ -83,7 +83,7 @@ pub struct SenseProbeArgs {
     #[arg(long, value_enum, default_value_t = StrategyArg::Paper)]
     strategy: StrategyArg,
     /// Stop when the walk answers. By default the probes left under 3.5n + k + 2 audit the
-    /// answer: they test the stretches of edges beside near-flat vertices that no reading saw,
+    /// answer: they test the longest stretches of edges that no reading saw,
     /// and place a vertex hidden there (`audit_probes` in the JSON).
     #[arg(long)]
     no_audit: bool,

@@ -216,7 +216,7 @@ fn run(p: &ExperimentParams) -> Result<ExperimentResult, ExperimentError> {
             "bound: the largest 3.5n + k + 2 over the trials (Theorem IV.9); over_bound counts runs above their own polygon's bound".into(),
             "lower_bound_2n: a reading is one number and a convex n-gon has 2n degrees of freedom, so no strategy uses fewer than 2n probes in general".into(),
             "failed: runs that stopped with a typed error; wrong: runs that answered with vertices more than 1e-7 of the polygon's size from the true ones (Algorithm 1) or named a member that is not the probed one (Algorithm 2)".into(),
-            "audit_mean: of the probes of the runs that answered, how many the audit took on average (the probes left under 3.5n + k + 2 once the walk answered, testing edges beside near-flat vertices; counted in min, mean and max)".into(),
+            "audit_mean: of the probes of the runs that answered, how many the audit took on average (the probes left under 3.5n + k + 2 once the walk answered, testing the stretches of edges no reading saw; counted in min, mean and max)".into(),
             "baseline_failed, baseline_mean: the same polygons with Strategy::QueryOnly, Phase 1's choice of query points until every edge is confirmed (no Phase 2 walk), same budget".into(),
         ],
     })

@@ -309,6 +309,39 @@ fn render_draws_a_log_with_its_cone_rays_and_candidates() {
 /// its JSON, are those of the run without the flag.
 /// A run that stops without an answer (here: a budget of 6 probes) still names every probe it
 /// took, exits with 1, and draws the run where it stopped.
+/// The audit's probes are counted in the run and named in the JSON; `--no-audit` stops when
+/// the walk answers, with exactly those probes fewer. A square with a vertex 0.002 above the
+/// middle of its top edge (turning by 8e-4 rad) has edges the audit tests.
+#[test]
+fn sense_probe_counts_the_audit_and_no_audit_skips_it() {
+    let args = [
+        "sense",
+        "probe",
+        "--polygon",
+        "0,0 10,0 10,10 5,10.002 0,10",
+        "--json",
+    ];
+    let out = tabletop(&args);
+    assert_exit(&out, 0);
+    let with = json_of(&out);
+    let mut no = args.to_vec();
+    no.push("--no-audit");
+    let out = tabletop(&no);
+    assert_exit(&out, 0);
+    let without = json_of(&out);
+    let audit = with["audit_probes"].as_u64().unwrap();
+    assert!(audit > 0, "{with}");
+    assert_eq!(without["audit_probes"], 0);
+    assert_eq!(
+        with["count"].as_u64().unwrap(),
+        without["count"].as_u64().unwrap() + audit
+    );
+    assert!(with["count"].as_f64().unwrap() <= with["bound"].as_f64().unwrap());
+    for doc in [&with, &without] {
+        assert_eq!(doc["vertices"].as_array().map(Vec::len), Some(5));
+    }
+}
+
 #[test]
 fn sense_probe_draws_a_failed_run_where_it_stopped() {
     let dir = scratch("failed_figure");

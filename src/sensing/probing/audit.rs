@@ -12,7 +12,8 @@
 //!
 //! This module holds the geometry; [`super::reconstruct`] takes the probes.
 
-use crate::geometry::{Point, Vector};
+use crate::geometry::predicates::orient2d;
+use crate::geometry::{cross, Point, Vector};
 
 /// The longest stretch of an edge with no member on it.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -58,6 +59,26 @@ pub(super) fn unseen_stretch(ts: &mut Vec<f64>, l: f64) -> Stretch {
         spread_before: ts[k] - ts[0],
         spread_after: ts[ts.len() - 1] - ts[k + 1],
     }
+}
+
+/// Whether `vs` is a strictly convex polygon, counterclockwise: every vertex turns left and
+/// the turns add up to one full turn (a polygon winding twice turns left everywhere too). O(n),
+/// where validating it as a simple polygon costs O(n²).
+pub(super) fn is_convex_ccw(vs: &[Point]) -> bool {
+    let m = vs.len();
+    if m < 3 {
+        return false;
+    }
+    let mut total = 0.0;
+    for t in 0..m {
+        let (a, b, c) = (vs[(t + m - 1) % m], vs[t], vs[(t + 1) % m]);
+        if orient2d(&a, &b, &c) <= 0.0 {
+            return false;
+        }
+        let (d1, d2) = (b - a, c - b);
+        total += cross(&d1, &d2).atan2(d1.dot(&d2));
+    }
+    (total - std::f64::consts::TAU).abs() < 1e-6
 }
 
 /// Distance from x to the segment [a, b].
@@ -137,6 +158,34 @@ pub(super) fn hidden_vertex(
 mod tests {
     use super::*;
     use crate::geometry::pt;
+
+    /// Closed cases: a square either way round, a pentagram's vertices (every turn left, twice
+    /// round), a reflex vertex, collinear vertices.
+    #[test]
+    fn convexity_counterclockwise_and_once_round() {
+        let sq = [pt(0.0, 0.0), pt(1.0, 0.0), pt(1.0, 1.0), pt(0.0, 1.0)];
+        assert!(is_convex_ccw(&sq));
+        let mut cw = sq;
+        cw.reverse();
+        assert!(!is_convex_ccw(&cw));
+        let star: Vec<Point> = (0..5)
+            .map(|k| {
+                let a = std::f64::consts::TAU * (2 * k) as f64 / 5.0;
+                pt(a.cos(), a.sin())
+            })
+            .collect();
+        assert!(!is_convex_ccw(&star));
+        let reflex = [
+            pt(0.0, 0.0),
+            pt(2.0, 0.0),
+            pt(1.0, 0.5),
+            pt(2.0, 2.0),
+            pt(0.0, 2.0),
+        ];
+        assert!(!is_convex_ccw(&reflex));
+        let flat = [pt(0.0, 0.0), pt(1.0, 0.0), pt(2.0, 0.0), pt(1.0, 1.0)];
+        assert!(!is_convex_ccw(&flat));
+    }
 
     #[test]
     fn the_longest_unseen_stretch_and_the_spread_on_each_side() {

@@ -100,7 +100,7 @@ pub struct ProbeOptions {
     /// at the end ∂R is the polygon itself and Q its vertices.
     pub figure_at: Option<usize>,
     /// Audit Algorithm 1's answer with the probes left under 3.5n + k + 2 (default on): test
-    /// the stretches of edges beside near-flat vertices that no member saw, and place a vertex
+    /// the longest stretches of edges that no member saw, and place a vertex
     /// hidden there (docs/probing.md, Decisions). Off, a run stops when the walk answers.
     pub audit: bool,
 }

@@ -410,9 +410,8 @@ const SLIDE: f64 = 1e-5;
 /// distance to k's corner ([`Run::past_k_probe`]): at the whole distance the probe lands past
 /// the next vertex often enough to confirm lines across it (docs/probing.md, Decisions).
 const PAST_K: f64 = 0.5;
-/// The audit (`audit.rs`) tests the edges beside a vertex that turns by less than this (rad)...
-const AUDIT_TURN: f64 = 2e-3;
-/// ... whose longest stretch without a member is more than this fraction of the edge ...
+/// The audit (`audit.rs`) tests the edges whose longest stretch without a member is more than
+/// this fraction of the edge ...
 const AUDIT_GAP: f64 = 0.5;
 /// ... from a point this fraction of the stretch out from its middle; a reading short of the
 /// answer's distance by more than this many `zero` finds a hidden vertex ...
@@ -1046,14 +1045,20 @@ impl Run<'_> {
     }
 
     /// The audit (`audit.rs`): with the probes left under 3.5n + k + 2 for the answer's n and
-    /// k, tests the unseen stretches of the edges beside near-flat vertices, most at risk
+    /// k, tests the longest unseen stretches of the answer's edges, most at risk
     /// first, and places a vertex the walk hid there in place of the known point it took for
     /// that vertex. O(n) without a finding; each repair checks the new polygon against every
     /// reading.
     fn audit(&mut self, mut vs: Vec<Point>) -> Result<Vec<Point>, ProbingError> {
         let m = vs.len();
         let bound = probe_bound(m, acute_angles(&vs));
-        if !self.audit || m < 3 || (self.probes.len() + 1) as f64 > bound {
+        // An answer that is not convex fails the check against the readings as it stands; an
+        // audit would only spend probes on it.
+        if !self.audit
+            || m < 3
+            || (self.probes.len() + 1) as f64 > bound
+            || !audit::is_convex_ccw(&vs)
+        {
             return Ok(vs);
         }
         let (ring, breaks) = std::mem::take(&mut *self.answer.borrow_mut());
@@ -1068,9 +1073,6 @@ impl Run<'_> {
         let mut suspects = Vec::new();
         let mut ts = Vec::new();
         for t in 0..m {
-            if turn_at(t).min(turn_at((t + 1) % m)) >= AUDIT_TURN {
-                continue;
-            }
             let (a, b) = (vs[t], vs[(t + 1) % m]);
             let l = (b - a).norm();
             if l <= 0.0 {
@@ -1122,10 +1124,10 @@ impl Run<'_> {
                     break 'edges;
                 }
                 let g = hi - lo;
-                let x0 = a + (lo + 0.5 * g) * dir;
-                let x = x0 + (AUDIT_STANDOFF * g + self.tol.nudge) * out;
-                let poly = ConvexPolygon::new(vs.clone()).map_err(|e| self.bad(e.to_string()))?;
-                let expect = poly.boundary_distance(&x);
+                // Straight out from a point of the edge: the answer lies behind the edge's line,
+                // so its distance from x is the stand-off.
+                let expect = AUDIT_STANDOFF * g + self.tol.nudge;
+                let x = a + (lo + 0.5 * g) * dir + expect * out;
                 let f = self.read(x, out)?;
                 self.audit_probes += 1;
                 if self.debug {
