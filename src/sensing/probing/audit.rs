@@ -81,6 +81,26 @@ pub(super) fn is_convex_ccw(vs: &[Point]) -> bool {
     (total - std::f64::consts::TAU).abs() < 1e-6
 }
 
+/// The part of the stretch [lo, hi] on one side of s (clamped to it) where the hidden vertex
+/// lies: towards the fixed end (`towards_fixed`) or towards the known point, which is at `hi`
+/// when `spur_after`. `None` once that part is no longer than `min`.
+pub(super) fn narrow(
+    lo: f64,
+    hi: f64,
+    s: f64,
+    spur_after: bool,
+    towards_fixed: bool,
+    min: f64,
+) -> Option<(f64, f64)> {
+    let s = s.clamp(lo, hi);
+    let (lo, hi) = if towards_fixed == spur_after {
+        (lo, s)
+    } else {
+        (s, hi)
+    };
+    (hi - lo > min).then_some((lo, hi))
+}
+
 /// Distance from x to the segment [a, b].
 pub(super) fn segment_distance(x: Point, a: Point, b: Point) -> f64 {
     let d = b - a;
@@ -185,6 +205,18 @@ mod tests {
         assert!(!is_convex_ccw(&reflex));
         let flat = [pt(0.0, 0.0), pt(1.0, 0.0), pt(2.0, 0.0), pt(1.0, 1.0)];
         assert!(!is_convex_ccw(&flat));
+    }
+
+    /// With the known point at the far end (0.8), the fixed end's side is below s; with it at
+    /// the near end, above.
+    #[test]
+    fn narrowing_keeps_the_side_of_the_hidden_vertex() {
+        assert_eq!(narrow(0.2, 0.8, 0.5, true, true, 1e-9), Some((0.2, 0.5)));
+        assert_eq!(narrow(0.2, 0.8, 0.5, true, false, 1e-9), Some((0.5, 0.8)));
+        assert_eq!(narrow(0.2, 0.8, 0.5, false, true, 1e-9), Some((0.5, 0.8)));
+        assert_eq!(narrow(0.2, 0.8, 0.5, false, false, 1e-9), Some((0.2, 0.5)));
+        assert_eq!(narrow(0.2, 0.8, 9.0, true, true, 1e-9), Some((0.2, 0.8)));
+        assert_eq!(narrow(0.2, 0.8, 0.2, true, true, 1e-9), None);
     }
 
     #[test]

@@ -413,12 +413,18 @@ const PAST_K: f64 = 0.5;
 /// The audit (`audit.rs`) tests the edges whose longest stretch without a member is more than
 /// this fraction of the edge ...
 const AUDIT_GAP: f64 = 0.5;
-/// ... from a point this fraction of the stretch out from its middle; a reading short of the
-/// answer's distance by more than this many `zero` finds a hidden vertex ...
+/// ... from a point this fraction of the stretch out from its middle ...
 const AUDIT_STANDOFF: f64 = 0.25;
-const AUDIT_SHORT: f64 = 4.0;
+/// ... where a reading short of the answer's distance by more than this many `zero` finds a
+/// hidden vertex (the readings of an exact oracle are off by rounding only, 1e-13 here; with
+/// noise `zero` is 5ε) ...
+const AUDIT_SHORT: f64 = 1.0;
 /// ... and the repaired polygon must explain every reading to this many `zero`.
 const AUDIT_FIT: f64 = 4.0;
+/// A reading within this many times the finding threshold of its distance to the known line
+/// all but touches the line: placing the vertex from it is ill-conditioned, so it narrows the
+/// stretch instead.
+const AUDIT_TANGENT: f64 = 10.0;
 /// Suspects are ranked by their *reach*: how far (× R) from the known point taken for a
 /// vertex a vertex hidden in the stretch could lie, the tilt the members allow over the turn
 /// at that point. Below this reach, no probe.
@@ -1051,7 +1057,10 @@ impl Run<'_> {
     /// reading.
     fn audit(&mut self, mut vs: Vec<Point>) -> Result<Vec<Point>, ProbingError> {
         let m = vs.len();
-        let bound = probe_bound(m, acute_angles(&vs));
+        // Never past the run's budget either. A repair moves a vertex, which may change the
+        // acute count of the polygon returned (never its n): the bound is taken again after
+        // each repair, and a repair that would leave the probes over it is refused.
+        let mut bound = probe_bound(m, acute_angles(&vs)).min(self.budget as f64);
         // An answer that is not convex fails the check against the readings as it stands; an
         // audit would only spend probes on it.
         if !self.audit
@@ -1102,6 +1111,7 @@ impl Run<'_> {
             }
         }
         suspects.sort_by(|x, y| y.0.total_cmp(&x.0));
+        let mut moved = Vec::new();
         'edges: for (_, t, st) in suspects {
             let (ta, tb) = (t, (t + 1) % m);
             let (a, b) = (vs[ta], vs[tb]);
@@ -1117,6 +1127,10 @@ impl Run<'_> {
                 (ta, b, (a - vs[(ta + m - 1) % m]).normalize())
             };
             let spur = vs[spur_i];
+            if moved.iter().any(|&v| v == ta || v == tb) {
+                // Its stretch was measured from a vertex a repair has moved since.
+                continue;
+            }
             let (mut lo, mut hi) = (st.lo, st.hi);
             let mut found = false;
             loop {
@@ -1137,28 +1151,41 @@ impl Run<'_> {
                     );
                 }
                 if expect - f <= AUDIT_SHORT * self.tol.zero {
-                    // What the edge says there is true: nothing hides in the stretch, or the
-                    // hidden vertex is past the last foot found.
-                    if found {
-                        return Err(self.bad("an audit reading contradicts the one before"));
+                    if !found {
+                        // What the edge says there is true: nothing hides in the stretch.
+                        continue 'edges;
                     }
-                    continue 'edges;
+                    // After a foot on the known line, where ∂P rose above the edge, it rises
+                    // less here: ∂P climbs from the fixed end to the hidden vertex and falls
+                    // from it to the foot, so this point is on the climb, before the vertex.
+                    (lo, hi) =
+                        audit::narrow(lo, hi, lo + 0.5 * g, spur_after, false, self.tol.point)
+                            .ok_or_else(|| self.bad("the audit could not place a hidden vertex"))?;
+                    continue;
                 }
                 found = true;
                 let limit = (fixed - spur).norm();
                 let tol = AUDIT_SHORT * self.tol.zero;
+                let near_tangent = |x: Point, f: f64| {
+                    let along = (x - spur).dot(&back);
+                    let off = (x - spur - along * back).norm();
+                    along > 0.0 && f - off <= AUDIT_TANGENT * tol
+                };
                 match audit::hidden_vertex(x, f, fixed, spur, back, limit, tol) {
                     audit::Hidden::Beyond { foot } => {
                         // Narrow the stretch to the part between the fixed end and the foot.
-                        let sf = dir.dot(&(foot - a)).clamp(lo, hi);
-                        if spur_after {
-                            hi = sf;
-                        } else {
-                            lo = sf;
-                        }
-                        if hi - lo <= self.tol.point {
-                            return Err(self.bad("the audit could not place a hidden vertex"));
-                        }
+                        let sf = dir.dot(&(foot - a));
+                        (lo, hi) = audit::narrow(lo, hi, sf, spur_after, true, self.tol.point)
+                            .ok_or_else(|| self.bad("the audit could not place a hidden vertex"))?;
+                    }
+                    audit::Hidden::At(_) if near_tangent(x, f) => {
+                        // The disk all but touches the known line past the vertex: the
+                        // vertex lies between the foot and the known point, but placing it
+                        // from this reading is ill-conditioned. Narrow to there instead.
+                        let foot = spur + (x - spur).dot(&back) * back;
+                        let sf = dir.dot(&(foot - a));
+                        (lo, hi) = audit::narrow(lo, hi, sf, spur_after, false, self.tol.point)
+                            .ok_or_else(|| self.bad("the audit could not place a hidden vertex"))?;
                     }
                     audit::Hidden::At(w) => {
                         let mut cand = vs.clone();
@@ -1177,7 +1204,15 @@ impl Run<'_> {
                                 w.y
                             );
                         }
+                        let after = probe_bound(m, acute_angles(&cand)).min(self.budget as f64);
+                        if self.probes.len() as f64 > after {
+                            return Err(self.bad(
+                                "the audit's repair would leave the run over the bound of the polygon it returns",
+                            ));
+                        }
+                        bound = after;
                         vs = cand;
+                        moved.push(spur_i);
                         continue 'edges;
                     }
                     audit::Hidden::None => {

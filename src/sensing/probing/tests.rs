@@ -1037,3 +1037,40 @@ fn regular_polygons_up_to_a_thousand_vertices() {
         assert_eq!(r.vertices.len(), n);
     }
 }
+
+/// The audit spends only what the budget leaves: with `max_probes` a few above what the walk
+/// alone takes on the regular 500-gon (whose audit would take 25 more), the run still returns
+/// the walk's answer, within the budget; with the audit off it takes exactly the walk's probes.
+#[test]
+fn the_audit_stops_at_the_budget() {
+    let pts = (0..500)
+        .map(|i| {
+            let a = std::f64::consts::TAU * (i as f64 + 0.3) / 500.0;
+            pt(a.cos(), a.sin())
+        })
+        .collect();
+    let poly = Polygon::new(pts).unwrap();
+    let disk = Disk::new(pt(0.05, -0.02), 1.6).unwrap();
+    let walk_only = ProbeOptions {
+        audit: false,
+        max_probes: 10_000,
+        ..Default::default()
+    };
+    let w = reconstruct(&mut PolygonOracle::new(poly.clone()), disk, &walk_only).unwrap();
+    assert_eq!(w.audit_probes, 0);
+    let full = ProbeOptions {
+        audit: true,
+        ..walk_only
+    };
+    let a = reconstruct(&mut PolygonOracle::new(poly.clone()), disk, &full).unwrap();
+    assert!(a.audit_probes > 5, "{}", a.audit_probes);
+    assert_eq!(a.count(), w.count() + a.audit_probes);
+    let tight = ProbeOptions {
+        max_probes: w.count() + 5,
+        ..full
+    };
+    let t = reconstruct(&mut PolygonOracle::new(poly.clone()), disk, &tight).unwrap();
+    assert_eq!(t.count(), w.count() + 5);
+    assert_eq!(t.audit_probes, 5);
+    assert!(vertex_match(&poly, &t.vertices) < 1e-9);
+}
