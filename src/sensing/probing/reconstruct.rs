@@ -416,9 +416,10 @@ const AUDIT_GAP: f64 = 0.5;
 /// ... from a point this fraction of the stretch out from its middle ...
 const AUDIT_STANDOFF: f64 = 0.25;
 /// ... where a reading short of the answer's distance by more than this many `zero` finds a
-/// hidden vertex (the readings of an exact oracle are off by rounding only, 1e-13 here; with
-/// noise `zero` is 5ε) ...
-const AUDIT_SHORT: f64 = 1.0;
+/// hidden vertex. The answer's own line is a fit, tilted by up to `tangent` over the members'
+/// spread, so a reading in the middle of a long stretch can fall short by 2e-11 with nothing
+/// hidden (the regular 1000-gon); one `zero` took that for a vertex ...
+const AUDIT_SHORT: f64 = 4.0;
 /// ... and the repaired polygon must explain every reading to this many `zero`.
 const AUDIT_FIT: f64 = 4.0;
 /// A reading within this many times the finding threshold of its distance to the known line
