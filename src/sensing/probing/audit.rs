@@ -141,10 +141,12 @@ pub(super) fn hidden_vertex(
     limit: f64,
     tol: f64,
 ) -> Hidden {
-    // Tangent to the known line, on its part behind spur: w is past the foot.
+    // Tangent to the known line, on its part behind spur and from outside (the side away from
+    // fixed, a point of P): w is past the foot.
     let along = (x - spur).dot(&back);
     let off = (x - spur - along * back).norm();
-    if along > 0.0 && (off - f).abs() <= tol {
+    let outside = cross(&back, &(x - spur)) * cross(&back, &(fixed - spur)) < 0.0;
+    if along > 0.0 && outside && (off - f).abs() <= tol {
         return Hidden::Beyond {
             foot: spur + along * back,
         };
