@@ -13,7 +13,7 @@
 //! This module holds the geometry; [`super::reconstruct`] takes the probes.
 
 use crate::geometry::predicates::orient2d;
-use crate::geometry::{cross, Point, Vector};
+use crate::geometry::{cross, point_segment_distance, Point, Vector};
 
 /// The longest stretch of an edge with no member on it.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -61,6 +61,12 @@ pub(super) fn unseen_stretch(ts: &mut Vec<f64>, l: f64) -> Stretch {
     }
 }
 
+/// The signed exterior angle at b of the path a → b → c (positive turning left).
+pub(super) fn turn(a: Point, b: Point, c: Point) -> f64 {
+    let (d1, d2) = (b - a, c - b);
+    cross(&d1, &d2).atan2(d1.dot(&d2))
+}
+
 /// Whether `vs` is a strictly convex polygon, counterclockwise: every vertex turns left and
 /// the turns add up to one full turn (a polygon winding twice turns left everywhere too). O(n),
 /// where validating it as a simple polygon costs O(n²).
@@ -75,8 +81,7 @@ pub(super) fn is_convex_ccw(vs: &[Point]) -> bool {
         if orient2d(&a, &b, &c) <= 0.0 {
             return false;
         }
-        let (d1, d2) = (b - a, c - b);
-        total += cross(&d1, &d2).atan2(d1.dot(&d2));
+        total += turn(a, b, c);
     }
     (total - std::f64::consts::TAU).abs() < 1e-6
 }
@@ -101,18 +106,6 @@ pub(super) fn narrow(
     (hi - lo > min).then_some((lo, hi))
 }
 
-/// Distance from x to the segment [a, b].
-pub(super) fn segment_distance(x: Point, a: Point, b: Point) -> f64 {
-    let d = b - a;
-    let l2 = d.norm_squared();
-    let t = if l2 > 0.0 {
-        ((x - a).dot(&d) / l2).clamp(0.0, 1.0)
-    } else {
-        0.0
-    };
-    (x - (a + t * d)).norm()
-}
-
 /// What one reading says about a vertex hidden between `fixed` and `spur`, two points of ∂P,
 /// when ∂P leaves `spur` backwards along a known line (unit direction `back`, away from the
 /// next vertex) and runs straight from the hidden vertex w = spur + s·back to `fixed`.
@@ -121,6 +114,10 @@ pub(super) enum Hidden {
     /// The reading's disk is tangent to the known line at `foot`: w lies beyond it, and this
     /// reading places it no better.
     Beyond { foot: Point },
+    /// The reading's disk all but touches the known line (within `margin` of its distance
+    /// to it) without touching it: w lies between the foot and spur, but placing it from
+    /// this reading is ill-conditioned.
+    Toward { foot: Point },
     /// The only w (0 < s ≤ `limit`) whose boundary fixed → w → spur is at the reading's
     /// distance from x.
     At(Point),
@@ -129,9 +126,10 @@ pub(super) enum Hidden {
 }
 
 /// Solves for the hidden vertex of [`Hidden`] from the reading `f` at x; `tol` is how close
-/// to tangency the disk must come to the known line to touch it. The boundary fixed → w →
-/// spur encloses more as s grows (w moves out along the line), so its distance to x only
-/// falls: bisection on s.
+/// to tangency the disk must come to the known line to touch it, `margin` (≥ `tol`) how
+/// close it may come and still place w. The boundary fixed → w → spur encloses more as s
+/// grows (w moves out along the line), so its distance to x only falls: bisection on s.
+#[allow(clippy::too_many_arguments)]
 pub(super) fn hidden_vertex(
     x: Point,
     f: f64,
@@ -140,6 +138,7 @@ pub(super) fn hidden_vertex(
     back: Vector,
     limit: f64,
     tol: f64,
+    margin: f64,
 ) -> Hidden {
     // Tangent to the known line, on its part behind spur and from outside (the side away from
     // fixed, a point of P): w is past the foot.
@@ -153,7 +152,7 @@ pub(super) fn hidden_vertex(
     }
     let h = |s: f64| {
         let w = spur + s * back;
-        segment_distance(x, fixed, w).min(segment_distance(x, w, spur))
+        point_segment_distance(&x, &fixed, &w).min(point_segment_distance(&x, &w, &spur))
     };
     if h(limit) > f {
         return Hidden::None;
@@ -172,6 +171,11 @@ pub(super) fn hidden_vertex(
         } else {
             hi = mid;
         }
+    }
+    if along > 0.0 && f - off <= margin {
+        return Hidden::Toward {
+            foot: spur + along * back,
+        };
     }
     Hidden::At(spur + 0.5 * (lo + hi) * back)
 }
@@ -248,16 +252,24 @@ mod tests {
         // The edge fixed → w has outward unit normal (0.01, −1)/|·|.
         let n = Vector::new(0.01, -1.0).normalize();
         let f = n.dot(&(x - fixed));
-        match hidden_vertex(x, f, fixed, spur, back, 2.0, 1e-12) {
+        match hidden_vertex(x, f, fixed, spur, back, 2.0, 1e-12, 1e-12) {
             Hidden::At(got) => assert!((got - w).norm() < 1e-9, "{got:?}"),
+            other => panic!("{other:?}"),
+        }
+        // The same reading is within 0.01 of x's distance to the known line (0.2 against
+        // 0.205): with that margin it only says w lies between that line's foot and spur.
+        let off = Vector::new(0.02, -1.0).normalize().dot(&(x - spur));
+        assert!(f - off > 0.0 && f - off < 0.01);
+        match hidden_vertex(x, f, fixed, spur, back, 2.0, 1e-12, 0.01) {
+            Hidden::Toward { foot } => assert!((foot - spur).norm() > (w - spur).norm()),
             other => panic!("{other:?}"),
         }
         // From below the known line's part, the reading only bounds w.
         let x = pt(1.6, -0.3);
         let m = Vector::new(0.02, -1.0).normalize();
         let f = m.dot(&(x - spur));
-        assert!(segment_distance(x, fixed, w) > f);
-        match hidden_vertex(x, f, fixed, spur, back, 2.0, 1e-12) {
+        assert!(point_segment_distance(&x, &fixed, &w) > f);
+        match hidden_vertex(x, f, fixed, spur, back, 2.0, 1e-12, 1e-12) {
             Hidden::Beyond { foot } => {
                 assert!((foot - (x - f * m)).norm() < 1e-12);
                 assert!((foot - spur).norm() < (w - spur).norm());
@@ -266,9 +278,9 @@ mod tests {
         }
         // A reading farther than the chord fixed → spur is explained by no hidden vertex.
         let x = pt(1.0, -0.5);
-        let f = segment_distance(x, fixed, spur) + 0.01;
+        let f = point_segment_distance(&x, &fixed, &spur) + 0.01;
         assert_eq!(
-            hidden_vertex(x, f, fixed, spur, back, 2.0, 1e-12),
+            hidden_vertex(x, f, fixed, spur, back, 2.0, 1e-12, 1e-12),
             Hidden::None
         );
     }
@@ -282,7 +294,7 @@ mod tests {
         // Between the outward normals (0, −1) and (0.5, −1)/|·| at w.
         let x = w + 0.3 * Vector::new(0.1, -1.0).normalize();
         let f = (x - w).norm();
-        match hidden_vertex(x, f, fixed, spur, back, 3.0, 1e-12) {
+        match hidden_vertex(x, f, fixed, spur, back, 3.0, 1e-12, 1e-12) {
             Hidden::At(got) => assert!((got - w).norm() < 1e-9, "{got:?}"),
             other => panic!("{other:?}"),
         }

@@ -254,7 +254,7 @@ pub fn reconstruct_traced(
         tangents: tangent_memo(MEMO_MIN_BITS),
         epoch: 0,
         answer: Default::default(),
-        audit: opts.audit && opts.strategy != Strategy::QueryOnly,
+        audit: opts.audit,
         audit_probes: 0,
     };
     let outcome = run.go(opts.start_angle).and_then(|v| {
@@ -1075,11 +1075,7 @@ impl Run<'_> {
         if breaks.len() != m {
             return Ok(vs);
         }
-        let turn_at = |t: usize| {
-            let (a, b, c) = (vs[(t + m - 1) % m], vs[t], vs[(t + 1) % m]);
-            let (d1, d2) = (b - a, c - b);
-            cross(&d1, &d2).atan2(d1.dot(&d2)).abs()
-        };
+        let turn_at = |t: usize| audit::turn(vs[(t + m - 1) % m], vs[t], vs[(t + 1) % m]).abs();
         let mut suspects = Vec::new();
         let mut ts = Vec::new();
         for t in 0..m {
@@ -1100,28 +1096,24 @@ impl Run<'_> {
             }
             let st = audit::unseen_stretch(&mut ts, l);
             if st.hi - st.lo > AUDIT_GAP * l {
-                let spur = if st.spread_after <= st.spread_before {
-                    (t + 1) % m
-                } else {
-                    t
-                };
+                // The end with the thinner cluster of members is the known point taken for a
+                // vertex; the hidden vertex lies back along its other edge's line.
+                let spur_after = st.spread_after <= st.spread_before;
+                let spur = if spur_after { (t + 1) % m } else { t };
                 let reach = st.risk(self.tol.tangent) / (turn_at(spur) * self.disk.radius);
                 if reach >= AUDIT_MIN_REACH {
-                    suspects.push((reach, t, st));
+                    suspects.push((reach, t, st, spur_after));
                 }
             }
         }
         suspects.sort_by(|x, y| y.0.total_cmp(&x.0));
         let mut moved = Vec::new();
-        'edges: for (_, t, st) in suspects {
+        'edges: for (_, t, st, spur_after) in suspects {
             let (ta, tb) = (t, (t + 1) % m);
             let (a, b) = (vs[ta], vs[tb]);
             let l = (b - a).norm();
             let dir = (b - a) / l;
             let out = Vector::new(dir.y, -dir.x);
-            // The end with the thinner cluster of members is the known point taken for a
-            // vertex; the hidden vertex lies back along its other edge's line.
-            let spur_after = st.spread_after <= st.spread_before;
             let (spur_i, fixed, back) = if spur_after {
                 (tb, a, (b - vs[(tb + 1) % m]).normalize())
             } else {
@@ -1167,23 +1159,16 @@ impl Run<'_> {
                 found = true;
                 let limit = (fixed - spur).norm();
                 let tol = AUDIT_SHORT * self.tol.zero;
-                let near_tangent = |x: Point, f: f64| {
-                    let along = (x - spur).dot(&back);
-                    let off = (x - spur - along * back).norm();
-                    along > 0.0 && f - off <= AUDIT_TANGENT * tol
-                };
-                match audit::hidden_vertex(x, f, fixed, spur, back, limit, tol) {
+                match audit::hidden_vertex(x, f, fixed, spur, back, limit, tol, AUDIT_TANGENT * tol)
+                {
                     audit::Hidden::Beyond { foot } => {
                         // Narrow the stretch to the part between the fixed end and the foot.
                         let sf = dir.dot(&(foot - a));
                         (lo, hi) = audit::narrow(lo, hi, sf, spur_after, true, self.tol.point)
                             .ok_or_else(|| self.bad("the audit could not place a hidden vertex"))?;
                     }
-                    audit::Hidden::At(_) if near_tangent(x, f) => {
-                        // The disk all but touches the known line past the vertex: the
-                        // vertex lies between the foot and the known point, but placing it
-                        // from this reading is ill-conditioned. Narrow to there instead.
-                        let foot = spur + (x - spur).dot(&back) * back;
+                    audit::Hidden::Toward { foot } => {
+                        // Narrow to the part between the foot and the known point instead.
                         let sf = dir.dot(&(foot - a));
                         (lo, hi) = audit::narrow(lo, hi, sf, spur_after, false, self.tol.point)
                             .ok_or_else(|| self.bad("the audit could not place a hidden vertex"))?;
