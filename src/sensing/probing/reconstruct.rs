@@ -410,6 +410,11 @@ const SLIDE: f64 = 1e-5;
 /// distance to k's corner ([`Run::past_k_probe`]): at the whole distance the probe lands past
 /// the next vertex often enough to confirm lines across it (docs/probing.md, Decisions).
 const PAST_K: f64 = 0.5;
+/// How many entries away from a known point [`Run::stray_through`] looks for a disk through it.
+const STRAY_REACH: usize = 4;
+/// Two confirmed lines of one normal whose offsets differ by at most this many `zero` are one
+/// edge ([`Run::come_round`]).
+const COME_ROUND_OFFSET: f64 = 100.0;
 /// The audit (`audit.rs`) tests the edges whose longest stretch without a member is more than
 /// this fraction of the edge ...
 const AUDIT_GAP: f64 = 0.5;
@@ -1761,6 +1766,45 @@ impl Run<'_> {
         }
     }
 
+    /// A disk two to [`STRAY_REACH`] entries from the known point i whose circle passes
+    /// within `zero` of it, with an entry between whose contact lies farther from i than the
+    /// disk's can (√(2·r·zero), twice over). A p-disk meets P once, so such a disk touches P
+    /// beside i and the ring holds it out of order: the walk linked later points of the edge
+    /// before it (placed from a corner on its circle, or from a tangent known only roughly).
+    /// Left there, its circle is the walk's next corner, back at i. It is dropped, not
+    /// condensed into i: its contact may be a vertex beside i, whose tangent is no supporting
+    /// line at i (docs/probing.md, Decisions).
+    fn stray_through(&self, i: usize) -> Option<usize> {
+        if self.len < 4 {
+            return None;
+        }
+        let x = self.e[i].c;
+        // How far from x an entry's contact lies at least.
+        let away = |j: usize| (self.e[j].c - x).norm() - self.e[j].r;
+        for forward in [true, false] {
+            let step = |j: usize| if forward { self.next(j) } else { self.prev(j) };
+            let mut j = step(i);
+            for _ in 1..STRAY_REACH.min(self.len / 2) {
+                j = step(j);
+                let en = &self.e[j];
+                if en.is_point() || away(j).abs() > self.tol.zero {
+                    continue;
+                }
+                // The disk touches P within √(2·r·zero) of x: out of order only if an entry
+                // between lies farther out.
+                let reach = 2.0 * (2.0 * en.r * self.tol.zero).sqrt();
+                let mut b = step(i);
+                while b != j {
+                    if away(b) > reach {
+                        return Some(j);
+                    }
+                    b = step(b);
+                }
+            }
+        }
+        None
+    }
+
     /// Three p-disks through one point, or a line of ∂R and two p-disks, or two lines and one
     /// p-disk (§II.F, rules 1, 3 and 4 to confirm a vertex): where chain(prev i) enters C(i)
     /// at the point where chain(i) enters S(next i), both crossing C(i) there, the feasible
@@ -2240,6 +2284,18 @@ impl Run<'_> {
                     self.e[j].no_pinch = self.epoch;
                 }
             }
+            // A new known point only: a point's neighbourhood changes little when it is
+            // revisited.
+            if did.is_none() && i == id && self.e[i].is_point() {
+                if let Some(d) = self.stray_through(i) {
+                    let (dp, dn) = (self.prev(d), self.next(d));
+                    if self.debug {
+                        eprintln!("stray disk #{d} through point #{i}");
+                    }
+                    self.unlink(d);
+                    did = Some([i, dp, dn].into());
+                }
+            }
             if let Some(v) = did {
                 self.epoch += 1;
                 work.extend(v);
@@ -2346,12 +2402,15 @@ impl Run<'_> {
         let mut cur = anchor;
         let mut last: Option<Point> = None;
         let mut stalls = 0;
+        // Whether the walk has confirmed a line other than the anchor's since it started.
+        let mut left_first = false;
         for _ in 0..(4 * self.budget + 16) {
             if !self.e[anchor].alive || self.e[anchor].joined.is_none() {
                 anchor = self
                     .any_joined()
                     .ok_or_else(|| self.bad("the confirmed edges were lost"))?;
                 cur = anchor;
+                left_first = false;
             }
             if !self.e[cur].alive {
                 cur = anchor;
@@ -2369,6 +2428,14 @@ impl Run<'_> {
                 }
             }
             let j = cur;
+            if let Some((nu, h)) = self.e[self.prev(j)].joined {
+                let first = self.e[anchor].joined.map_or(nu, |(n, _)| n);
+                if turn(nu, first).abs() > SAME_NORMAL {
+                    left_first = true;
+                } else if left_first && self.come_round(j, anchor, nu, h)? {
+                    continue;
+                }
+            }
             let k = self.next(j);
             let c = self.corner(j)?;
             // (point, push, link after, zero threshold, whether the point is a corner of ∂R)
@@ -2583,6 +2650,73 @@ impl Run<'_> {
         Err(ProbingError::BudgetExceeded {
             budget: self.budget,
         })
+    }
+
+    /// The walk's front j ends a confirmed run along the line (ν, h) that the anchor's run
+    /// follows too, after the walk has confirmed other lines: it has come round to the first
+    /// edge (a convex polygon has one edge of each normal). The entries between j and the
+    /// point of the anchor's run at or past j are out of date (probes of Phase 1, tiny disks
+    /// whose tangent led a probe astray) and go; j then merges with that point or is joined
+    /// to it along the line. Returns whether it closed.
+    fn come_round(
+        &mut self,
+        j: usize,
+        anchor: usize,
+        nu: f64,
+        h: f64,
+    ) -> Result<bool, ProbingError> {
+        let Some((_, ha)) = self.e[anchor].joined else {
+            return Ok(false);
+        };
+        if !self.e[j].is_point() || (h - ha).abs() > COME_ROUND_OFFSET * self.tol.zero {
+            return Ok(false);
+        }
+        // Nothing between j and the anchor may be part of a confirmed run.
+        let mut i = self.next(j);
+        while i != anchor {
+            if i == j || self.e[i].joined.is_some() {
+                return Ok(false);
+            }
+            i = self.next(i);
+        }
+        // The first point of the anchor's run at or past j along the line.
+        let w = self.trig.w(nu);
+        let tj = self.e[j].c.coords.dot(&w);
+        let mut a = anchor;
+        let target = loop {
+            let en = &self.e[a];
+            if (en.c - self.e[j].c).norm() <= self.tol.point {
+                break Some((a, true));
+            }
+            if en.c.coords.dot(&w) > tj + self.tol.point {
+                break Some((a, false));
+            }
+            if !self.joined_along(a, nu) {
+                break None;
+            }
+            a = self.next(a);
+            if a == j {
+                break None;
+            }
+        };
+        let Some((a, same)) = target else {
+            return Ok(false);
+        };
+        let mut i = self.next(j);
+        while i != a {
+            let n = self.next(i);
+            self.unlink(i);
+            i = n;
+        }
+        if self.debug {
+            eprintln!("come round: #{j} onto #{a}");
+        }
+        if !same {
+            self.join(j, a, nu, h);
+        }
+        self.epoch += 1;
+        self.settle(j)?;
+        Ok(true)
     }
 
     /// Whether x, on the arc of disk k, is also on the circle of next(k) or on the arriving

@@ -52,6 +52,21 @@ fn check_case(vs: &[(f64, f64)], centre: (f64, f64), radius: f64, start: f64) {
 }
 
 fn check_one(poly: &Polygon, disk: Disk, start: f64) -> Result<Reconstruction, String> {
+    let r = check_answer(poly, disk, start)?;
+    let k = acute_angles(poly.vertices());
+    if r.count() as f64 > probe_bound(poly.len(), k) {
+        return Err(format!(
+            "{} probes > bound {}",
+            r.count(),
+            probe_bound(poly.len(), k)
+        ));
+    }
+    Ok(r)
+}
+
+/// [`check_one`] without the bound: the run answers within 4n + 20 probes, matches the true
+/// polygon to 1e-7 of its size and never probes inside.
+fn check_answer(poly: &Polygon, disk: Disk, start: f64) -> Result<Reconstruction, String> {
     let mut o = PolygonOracle::new(poly.clone());
     let opts = ProbeOptions {
         start_angle: start,
@@ -68,14 +83,6 @@ fn check_one(poly: &Polygon, disk: Disk, start: f64) -> Result<Reconstruction, S
             "vertices differ: got {} want {}, err {err:e}",
             r.vertices.len(),
             poly.len()
-        ));
-    }
-    let k = acute_angles(poly.vertices());
-    if r.count() as f64 > probe_bound(poly.len(), k) {
-        return Err(format!(
-            "{} probes > bound {}",
-            r.count(),
-            probe_bound(poly.len(), k)
         ));
     }
     for pr in &r.probes {
@@ -641,18 +648,58 @@ fn random_case(rng: &mut ChaCha8Rng, t: usize) -> (Family, Polygon, Disk, f64) {
     (fam, poly, disk, start)
 }
 
+/// Trial t of [`ten_thousand_random_polygons`].
+fn trial(t: usize) -> (Polygon, Disk, f64) {
+    let mut rng = ChaCha8Rng::seed_from_u64(1);
+    let mut case = None;
+    for i in 0..=t {
+        case = Some(random_case(&mut rng, i));
+    }
+    let (_, poly, disk, start) = case.unwrap();
+    (poly, disk, start)
+}
+
+/// Trial 6441 (short edges, n = 54) and trial 3552 (short edges, n = 6) came round to their
+/// first edge with Phase 1's disks still between the walk's front and the first run, walked
+/// past it and ran out of probes. The first run's line confirmed again ends the walk
+/// (`Run::come_round`): 6441 now answers within the bound, 3552 in 35 probes, over its bound
+/// of 25 (the walk spent them at a vertex of a 1e-4 edge) but within the budget of 44.
+#[test]
+fn the_walk_comes_round_to_its_first_edge() {
+    let (poly, disk, start) = trial(6441);
+    assert_eq!(poly.len(), 54);
+    check_one(&poly, disk, start).unwrap();
+    let (poly, disk, start) = trial(3552);
+    assert_eq!(poly.len(), 6);
+    check_answer(&poly, disk, start).unwrap();
+}
+
+/// Trial 14892 of 30 000 (short edges, n = 6): the walk confirmed the edge after v1, which
+/// ends a 1e-4 edge, from three zero readings just past v1 before it read v1 itself, and
+/// linked them before a Phase 1 disk that touches P at v1. When v1 was read, that disk stood
+/// four entries on, so the walk's next corner was on its circle, back at v1, and the run
+/// spent its budget of 44 there. A disk through a known point a few entries away, with a
+/// farther contact between them, is dropped (`Run::stray_through`): the run answers, in 28
+/// probes (over its bound of 25).
+#[test]
+fn a_stray_disk_through_a_known_point_is_dropped() {
+    let (poly, disk, start) = trial(14892);
+    assert_eq!(poly.len(), 6);
+    check_answer(&poly, disk, start).unwrap();
+}
+
 /// Algorithm 1 over 10 000 random convex polygons of every family (with the near-degenerate
 /// ones): every run matches the true polygon to 1e-7 of its size, stays within 3.5n + k + 2
 /// probes and never probes inside. Prints the failures by family and kind.
 ///
-/// Known failing (docs/probing.md, "Status"): about one run in 125 fails, most of them in the
+/// Known failing (docs/probing.md, "Status"): about one run in 140 fails, most of them in the
 /// near-flat and short-edges families. Run with
 /// `cargo test --release --lib sensing::probing::tests::ten_thousand_random_polygons -- --ignored --exact --nocapture`
 /// (`PROBE_TRIALS=n` for fewer, `PROBE_ALL=1` to list every failure, `PROBE_TRIAL=i
 /// PROBE_DEBUG=1` to trace one, and `PROBE_DUMP_FROM=k` to print the ring near each probe
 /// after the k-th, `PROBE_DUMP_ALL=1` the whole ring).
 #[test]
-#[ignore = "Algorithm 1 fails on about 0.8% of random polygons (see docs/probing.md, Status)"]
+#[ignore = "Algorithm 1 fails on about 0.7% of random polygons (see docs/probing.md, Status)"]
 fn ten_thousand_random_polygons() {
     let trials: usize = std::env::var("PROBE_TRIALS")
         .ok()
