@@ -2655,9 +2655,10 @@ impl Run<'_> {
     /// The walk's front j ends a confirmed run along the line (ν, h) that the anchor's run
     /// follows too, after the walk has confirmed other lines: it has come round to the first
     /// edge (a convex polygon has one edge of each normal). The entries between j and the
-    /// point of the anchor's run at or past j are out of date (probes of Phase 1, tiny disks
-    /// whose tangent led a probe astray) and go; j then merges with that point or is joined
-    /// to it along the line. Returns whether it closed.
+    /// point of the anchor's run at or past j are out of date (probes of Phase 1, disks linked
+    /// out of order, or a confirmed copy of edges already walked where the ring wound round
+    /// twice) and go; j then merges with that point or is joined to it along the line.
+    /// Returns whether it closed.
     fn come_round(
         &mut self,
         j: usize,
@@ -2671,14 +2672,8 @@ impl Run<'_> {
         if !self.e[j].is_point() || (h - ha).abs() > COME_ROUND_OFFSET * self.tol.zero {
             return Ok(false);
         }
-        // Nothing between j and the anchor may be part of a confirmed run.
-        let mut i = self.next(j);
-        while i != anchor {
-            if i == j || self.e[i].joined.is_some() {
-                return Ok(false);
-            }
-            i = self.next(i);
-        }
+        // Whatever lies between j and the anchor is on the same edge by the ring's order, or
+        // a copy of edges already walked (a ring that wound round twice).
         // The first point of the anchor's run at or past j along the line.
         let w = self.trig.w(nu);
         let tj = self.e[j].c.coords.dot(&w);

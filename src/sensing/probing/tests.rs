@@ -672,6 +672,12 @@ fn the_walk_comes_round_to_its_first_edge() {
     let (poly, disk, start) = trial(3552);
     assert_eq!(poly.len(), 6);
     check_answer(&poly, disk, start).unwrap();
+    // Trial 4660 (near-flat, n = 12): the ring had wound round twice, a confirmed copy of one
+    // vertex and its edges between the front and the first run; it answers in 60 probes
+    // (bound 45, budget 68).
+    let (poly, disk, start) = trial(4660);
+    assert_eq!(poly.len(), 12);
+    check_answer(&poly, disk, start).unwrap();
 }
 
 /// Trial 14892 of 30 000 (short edges, n = 6): the walk confirmed the edge after v1, which
