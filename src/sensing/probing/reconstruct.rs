@@ -2050,16 +2050,16 @@ impl Run<'_> {
         self.make_tangent_point(k, nu);
         // A point whose only lines are rough tangents within their error of the confirmed
         // line (`rough`) has the line instead: unioned with it, a tangent 3.3e-5 rad off made
-        // a point of an edge a vertex (trial 2428, whose walk then cycled).
+        // a point of an edge a vertex (trial 2428, whose walk then cycled). A vertex mark
+        // goes with them: a zero reading at a corner of ∂R that was sharp only by the rough
+        // tangent is no better evidence of a vertex than the tangent (trial 6901).
         for i in [j, k] {
             let en = &mut self.e[i];
             let within = |a: f64| turn(nu, a).abs() <= en.rough;
-            if !en.vertex
-                && en.rough > 0.0
-                && en.lines.is_some_and(|(lo, hi)| within(lo) && within(hi))
-            {
+            if en.rough > 0.0 && en.lines.is_some_and(|(lo, hi)| within(lo) && within(hi)) {
                 en.lines = None;
                 en.rough = 0.0;
+                en.vertex = false;
             }
         }
         self.add_normal(j, nu);

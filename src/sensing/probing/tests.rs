@@ -680,6 +680,19 @@ fn the_walk_comes_round_to_its_first_edge() {
     check_answer(&poly, disk, start).unwrap();
 }
 
+/// Trial 6901 (near-flat, n = 5): a disk of radius 5e-7 gave a point just past v0 a tangent
+/// 7.5e-3 rad off edge 0, within its error of 1.1e-2; the point read 0 at a corner of ∂R and
+/// was marked a vertex, and its rough line, a chord across the near-flat v1, led the walk
+/// round a five-probe cycle until the budget ran out. When edge 0 is confirmed through it, the
+/// rough line and the vertex mark give way to the edge (`Run::join`): the run answers, in 27
+/// probes (over its bound of 21.5, within the budget of 40).
+#[test]
+fn a_rough_tangent_does_not_keep_a_false_vertex() {
+    let (poly, disk, start) = trial(6901);
+    assert_eq!(poly.len(), 5);
+    check_answer(&poly, disk, start).unwrap();
+}
+
 /// Trial 14892 of 30 000 (short edges, n = 6): the walk confirmed the edge after v1, which
 /// ends a 1e-4 edge, from three zero readings just past v1 before it read v1 itself, and
 /// linked them before a Phase 1 disk that touches P at v1. When v1 was read, that disk stood
