@@ -414,7 +414,7 @@ const PAST_K: f64 = 0.5;
 const STRAY_REACH: usize = 4;
 /// Two confirmed lines of one normal whose offsets differ by at most this many `zero` are one
 /// edge ([`Run::come_round`]).
-const COME_ROUND_OFFSET: f64 = 100.0;
+const COME_ROUND_OFFSET: f64 = 1000.0;
 /// The audit (`audit.rs`) tests the edges whose longest stretch without a member is more than
 /// this fraction of the edge ...
 const AUDIT_GAP: f64 = 0.5;

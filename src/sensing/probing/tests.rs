@@ -678,6 +678,11 @@ fn the_walk_comes_round_to_its_first_edge() {
     let (poly, disk, start) = trial(4660);
     assert_eq!(poly.len(), 12);
     check_answer(&poly, disk, start).unwrap();
+    // Trial 8484 (short edges, n = 12): the two fits of the first edge differ in offset by
+    // 106 `zero`; it answers in 57 probes (bound 44, budget 68).
+    let (poly, disk, start) = trial(8484);
+    assert_eq!(poly.len(), 12);
+    check_answer(&poly, disk, start).unwrap();
 }
 
 /// Trial 6901 (near-flat, n = 5): a disk of radius 5e-7 gave a point just past v0 a tangent
