@@ -1156,9 +1156,7 @@ impl Run<'_> {
                     // After a foot on the known line, where ∂P rose above the edge, it rises
                     // less here: ∂P climbs from the fixed end to the hidden vertex and falls
                     // from it to the foot, so this point is on the climb, before the vertex.
-                    (lo, hi) =
-                        audit::narrow(lo, hi, lo + 0.5 * g, spur_after, false, self.tol.point)
-                            .ok_or_else(|| self.bad("the audit could not place a hidden vertex"))?;
+                    (lo, hi) = self.narrow_stretch(lo, hi, lo + 0.5 * g, spur_after, false)?;
                     continue;
                 }
                 found = true;
@@ -1166,17 +1164,12 @@ impl Run<'_> {
                 let tol = AUDIT_SHORT * self.tol.zero;
                 match audit::hidden_vertex(x, f, fixed, spur, back, limit, tol, AUDIT_TANGENT * tol)
                 {
-                    audit::Hidden::Beyond { foot } => {
-                        // Narrow the stretch to the part between the fixed end and the foot.
+                    hidden @ (audit::Hidden::Beyond { foot } | audit::Hidden::Toward { foot }) => {
+                        // Narrow the stretch to the part between the fixed end and the foot
+                        // (beyond it), or between the foot and the known point (toward it).
+                        let beyond = matches!(hidden, audit::Hidden::Beyond { .. });
                         let sf = dir.dot(&(foot - a));
-                        (lo, hi) = audit::narrow(lo, hi, sf, spur_after, true, self.tol.point)
-                            .ok_or_else(|| self.bad("the audit could not place a hidden vertex"))?;
-                    }
-                    audit::Hidden::Toward { foot } => {
-                        // Narrow to the part between the foot and the known point instead.
-                        let sf = dir.dot(&(foot - a));
-                        (lo, hi) = audit::narrow(lo, hi, sf, spur_after, false, self.tol.point)
-                            .ok_or_else(|| self.bad("the audit could not place a hidden vertex"))?;
+                        (lo, hi) = self.narrow_stretch(lo, hi, sf, spur_after, beyond)?;
                     }
                     audit::Hidden::At(w) => {
                         let mut cand = vs.clone();
@@ -1213,6 +1206,19 @@ impl Run<'_> {
             }
         }
         Ok(vs)
+    }
+
+    /// [`audit::narrow`] at the point tolerance; a stretch narrowed to nothing is a typed error.
+    fn narrow_stretch(
+        &self,
+        lo: f64,
+        hi: f64,
+        s: f64,
+        spur_after: bool,
+        towards_fixed: bool,
+    ) -> Result<(f64, f64), ProbingError> {
+        audit::narrow(lo, hi, s, spur_after, towards_fixed, self.tol.point)
+            .ok_or_else(|| self.bad("the audit could not place a hidden vertex"))
     }
 
     // ---------------------------------------------------------------- geometry of ∂R
@@ -2672,8 +2678,6 @@ impl Run<'_> {
         if !self.e[j].is_point() || (h - ha).abs() > COME_ROUND_OFFSET * self.tol.zero {
             return Ok(false);
         }
-        // Whatever lies between j and the anchor is on the same edge by the ring's order, or
-        // a copy of edges already walked (a ring that wound round twice).
         // The first point of the anchor's run at or past j along the line.
         let w = self.trig.w(nu);
         let tj = self.e[j].c.coords.dot(&w);
@@ -2697,6 +2701,8 @@ impl Run<'_> {
         let Some((a, same)) = target else {
             return Ok(false);
         };
+        // Whatever lies between is on the same edge by the ring's order, or a copy of edges
+        // already walked (a ring that wound round twice).
         let mut i = self.next(j);
         while i != a {
             let n = self.next(i);
