@@ -87,6 +87,11 @@ pub struct SenseProbeArgs {
     /// and place a vertex hidden there (`audit_probes` in the JSON).
     #[arg(long)]
     no_audit: bool,
+    /// Return the walk's vertices as they are. By default each edge's line is fitted to every
+    /// reading that touches it, and the vertices placed again where the lines cross
+    /// (`refit_edges` in the JSON); it takes no probe, and is skipped with --noise.
+    #[arg(long)]
+    no_refit: bool,
     /// Write a figure like the paper's Fig. 1 (disks, ∂R, Q, the confirmed polygon) to FILE.
     /// When the run stops without an answer, the figure shows the run where it stopped (a
     /// probe that landed inside the part as a red cross), and the exit code is 1.
@@ -182,6 +187,7 @@ pub fn run(a: &SenseProbeArgs, g: &Globals) -> Result<Outcome, CliError> {
         },
         figure_at: a.figure_at,
         audit: !a.no_audit,
+        refit: !a.no_refit,
     };
     let mut oracle = NoisyOracle::new(PolygonOracle::new(placed.clone()), a.noise, a.seed);
     let mut doc = json!({
@@ -198,15 +204,17 @@ pub fn run(a: &SenseProbeArgs, g: &Globals) -> Result<Outcome, CliError> {
             doc["acute"] = json!(r.acute);
             doc["phase1_probes"] = json!(r.phase1_probes);
             doc["audit_probes"] = json!(r.audit_probes);
+            doc["refit_edges"] = json!(r.refit_edges);
             doc["vertices"] = Value::Array(r.vertices.iter().map(|v| json!([v.x, v.y])).collect());
             text += &format!(
-                "reconstructed a {}-gon ({} acute) with {} probes (bound 3.5n + k + 2 = {}; {} in phase 1, {} in the audit)\n",
+                "reconstructed a {}-gon ({} acute) with {} probes (bound 3.5n + k + 2 = {}; {} in phase 1, {} in the audit; {} edges refitted)\n",
                 r.vertices.len(),
                 r.acute,
                 r.count(),
                 r.bound,
                 r.phase1_probes,
-                r.audit_probes
+                r.audit_probes,
+                r.refit_edges
             );
             for v in &r.vertices {
                 text += &format!("  vertex {:.6}, {:.6}\n", v.x, v.y);

@@ -16,6 +16,7 @@ mod kit;
 mod options;
 mod oracle;
 mod reconstruct;
+mod refit;
 
 pub use disk::Disk;
 pub use error::ProbingError;

@@ -103,6 +103,10 @@ pub struct ProbeOptions {
     /// the longest stretches of edges that no member saw, and place a vertex
     /// hidden there (docs/probing.md, Decisions). Off, a run stops when the walk answers.
     pub audit: bool,
+    /// Refit the answer (default on): fit each edge's line to every reading that touches its
+    /// interior, and place the vertices again where the lines cross (docs/probing.md,
+    /// Decisions). Takes no probe. Skipped when the tolerances are widened for noise.
+    pub refit: bool,
 }
 
 /// How [`super::reconstruct`] chooses its probes.
@@ -129,6 +133,7 @@ impl Default for ProbeOptions {
             strategy: Strategy::Paper,
             figure_at: None,
             audit: true,
+            refit: true,
         }
     }
 }

@@ -31,6 +31,7 @@
 //! chain(i) leaves D first, the arc of ∂D between the two chains (a *gap*, whose exit is in Q).
 
 use super::audit;
+use super::refit;
 use super::{Disk, ProbeOptions, ProbeOracle, ProbeRecord, ProbingError, Strategy, Tolerances};
 use crate::geometry::{cross, Containment, ConvexPolygon, Point, Vector};
 use std::f64::consts::{PI, TAU};
@@ -51,6 +52,9 @@ pub struct Reconstruction {
     /// Probes the audit took after the walk answered ([`ProbeOptions::audit`]), counted in
     /// [`Reconstruction::probes`] too.
     pub audit_probes: usize,
+    /// Edges whose line the refit fitted to the readings ([`ProbeOptions::refit`]); 0 where
+    /// it was off, skipped, or its lines explained the readings no better.
+    pub refit_edges: usize,
     /// A snapshot of the final state for figures: the cp-disks and query points.
     pub figure: FigureState,
 }
@@ -256,6 +260,8 @@ pub fn reconstruct_traced(
         answer: Default::default(),
         audit: opts.audit,
         audit_probes: 0,
+        refit: opts.refit,
+        refit_edges: 0,
     };
     let outcome = run.go(opts.start_angle).and_then(|v| {
         if opts.verify {
@@ -280,6 +286,7 @@ pub fn reconstruct_traced(
         acute,
         phase1_probes: run.phase1,
         audit_probes: run.audit_probes,
+        refit_edges: run.refit_edges,
         figure: run.snapshot.take().unwrap_or_else(|| run.figure()),
         probes: std::mem::take(&mut run.probes),
         vertices,
@@ -870,6 +877,9 @@ struct Run<'o> {
     /// Whether to audit the answer ([`ProbeOptions::audit`]), and the probes it took.
     audit: bool,
     audit_probes: usize,
+    /// Whether to refit the answer, and how many edges the refit fitted.
+    refit: bool,
+    refit_edges: usize,
 }
 
 impl Run<'_> {
@@ -1053,7 +1063,43 @@ impl Run<'_> {
             return self.vertices();
         }
         let vs = self.phase2()?;
-        self.audit(vs)
+        let vs = self.audit(vs)?;
+        Ok(if self.refit { self.refit(vs) } else { vs })
+    }
+
+    /// The refit (`refit.rs`): each edge's line fitted to every reading that touches its
+    /// interior, the vertices placed again where the lines cross. Kept only if the refitted
+    /// lines explain those readings at least as well as the answer did.
+    fn refit(&mut self, vs: Vec<Point>) -> Vec<Point> {
+        let Some(lim) = refit::Limits::new(&self.tol, self.disk.radius) else {
+            return vs;
+        };
+        let rs: Vec<refit::Reading> = self
+            .probes
+            .iter()
+            .map(|p| refit::Reading {
+                at: p.point,
+                dist: p.reading,
+            })
+            .collect();
+        match refit::refit(&vs, &rs, &lim) {
+            Some(f)
+                if f.after <= f.before.max(self.tol.zero) && audit::is_convex_ccw(&f.vertices) =>
+            {
+                if self.debug {
+                    eprintln!(
+                        "refit: {} edges, worst residual {:e} -> {:e}",
+                        f.refitted, f.before, f.after
+                    );
+                    for (a, b) in vs.iter().zip(&f.vertices).filter(|(a, b)| a != b) {
+                        eprintln!("  ({:.12}, {:.12}) moved {:e}", a.x, a.y, (a - b).norm());
+                    }
+                }
+                self.refit_edges = f.refitted;
+                f.vertices
+            }
+            _ => vs,
+        }
     }
 
     /// The audit (`audit.rs`): with the probes left under 3.5n + k + 2 for the answer's n and

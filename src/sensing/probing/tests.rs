@@ -685,6 +685,39 @@ fn the_walk_comes_round_to_its_first_edge() {
     check_answer(&poly, disk, start).unwrap();
 }
 
+/// Trials 1285 (near-flat, n = 9) and 8242 (near-flat, n = 20): the walk places a near-flat
+/// vertex 3.3e-7 and 2.2e-7 of the size from the truth, from lines through known points a few
+/// 1e-5 apart; every reading is still explained to 1e-9. The refit (`refit.rs`) fits each
+/// edge's line to all the readings that touch it and places the vertex where the lines cross:
+/// both runs then match to 1e-7 of the size within the bound, with no probe more.
+#[test]
+fn the_refit_places_near_flat_vertices_from_every_reading() {
+    for (t, n) in [(1285, 9), (8242, 20)] {
+        let (poly, disk, start) = trial(t);
+        assert_eq!(poly.len(), n);
+        let opts = |refit| ProbeOptions {
+            start_angle: start,
+            max_probes: 4 * n + 20,
+            refit,
+            ..Default::default()
+        };
+        let walk = reconstruct(&mut PolygonOracle::new(poly.clone()), disk, &opts(false)).unwrap();
+        let err = vertex_match(&poly, &walk.vertices) / size(&poly);
+        assert!(
+            err > 1e-7,
+            "trial {t}: the walk alone is {err:e} of the size off"
+        );
+        assert_eq!(walk.refit_edges, 0);
+        let r = check_one(&poly, disk, start).unwrap();
+        assert_eq!(r.count(), walk.count());
+        assert!(
+            r.refit_edges >= 2,
+            "trial {t}: {} edges refitted",
+            r.refit_edges
+        );
+    }
+}
+
 /// Trial 6901 (near-flat, n = 5): a disk of radius 5e-7 gave a point just past v0 a tangent
 /// 7.5e-3 rad off edge 0, within its error of 1.1e-2; the point read 0 at a corner of ∂R and
 /// was marked a vertex, and its rough line, a chord across the near-flat v1, led the walk
