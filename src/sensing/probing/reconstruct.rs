@@ -1091,8 +1091,8 @@ impl Run<'_> {
                         "refit: {} edges, worst residual {:e} -> {:e}",
                         f.refitted, f.before, f.after
                     );
-                    for (a, b) in vs.iter().zip(&f.vertices).filter(|(a, b)| a != b) {
-                        eprintln!("  ({:.12}, {:.12}) moved {:e}", a.x, a.y, (a - b).norm());
+                    for (a, b) in vs.iter().zip(&f.vertices) {
+                        eprintln!("  ({:.15}, {:.15}) moved {:e}", b.x, b.y, (a - b).norm());
                     }
                 }
                 self.refit_edges = f.refitted;
