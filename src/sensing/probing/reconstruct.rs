@@ -2130,6 +2130,67 @@ impl Run<'_> {
         self.e[j].joined = Some((nu, h));
     }
 
+    /// The line for a run from f to l, confirmed on (ν, h): where the link behind f is
+    /// already confirmed on a line of the same normal (the same edge, confirmed again ahead of
+    /// its first run), the line through the extreme members of both runs, if it agrees with ν
+    /// to REFIT; the run behind takes it too, its links and its points' cones. The first fit
+    /// may rest on members 4e-8 apart, its direction 1.3e-8 rad off: run out to the edge's
+    /// far end it crossed the line of the next known point inside P (trial 8920).
+    fn refit_union(&mut self, f: usize, l: usize, nu: f64, h: f64) -> (f64, f64) {
+        let p = self.prev(f);
+        let Some((n0, _)) = self.e[p].joined else {
+            return (nu, h);
+        };
+        if turn(n0, nu).abs() > SAME_NORMAL {
+            return (nu, h);
+        }
+        let mut s = p;
+        for _ in 0..self.len {
+            let b = self.prev(s);
+            match self.e[b].joined {
+                Some((n1, _)) if b != l && turn(n1, n0).abs() <= SAME_NORMAL => s = b,
+                _ => break,
+            }
+        }
+        let Ok((nu2, u2)) = self.tnorm(s, l) else {
+            return (nu, h);
+        };
+        if turn(nu, nu2).abs() > REFIT {
+            return (nu, h);
+        }
+        let h2 = u2.dot(&self.e[s].c.coords) - self.e[s].r;
+        let mut q = s;
+        while q != f {
+            self.e[q].joined = Some((nu2, h2));
+            let en = &mut self.e[q];
+            if let Some((lo, hi)) = en.lines {
+                let swap = |a: f64| {
+                    if turn(a, n0).abs() <= SAME_NORMAL {
+                        nu2
+                    } else {
+                        a
+                    }
+                };
+                en.lines = Some((swap(lo), swap(hi)));
+            }
+            q = self.next(q);
+        }
+        if let Some((lo, hi)) = self.e[f].lines {
+            let swap = |a: f64| {
+                if turn(a, n0).abs() <= SAME_NORMAL {
+                    nu2
+                } else {
+                    a
+                }
+            };
+            self.e[f].lines = Some((swap(lo), swap(hi)));
+        }
+        if self.debug {
+            eprintln!("union refit from #{s}: ν {n0:.12} -> {nu2:.12}");
+        }
+        (nu2, h2)
+    }
+
     /// Confirms edges around entry i; adds the entries to revisit to `work`.
     fn confirm_edges(&mut self, i: usize, work: &mut Vec<usize>) -> Result<(), ProbingError> {
         let p = self.prev(i);
@@ -2279,6 +2340,8 @@ impl Run<'_> {
                     );
                 }
             }
+            // A run that carries on a confirmed run of the same edge: both on one fit.
+            (nu, h) = self.refit_union(run[0], l, nu, h);
             for idx in 0..run.len() - 1 {
                 self.join(run[idx], run[idx + 1], nu, h);
             }

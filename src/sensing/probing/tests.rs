@@ -718,6 +718,23 @@ fn the_refit_places_near_flat_vertices_from_every_reading() {
     }
 }
 
+/// Trial 8920 (square, n = 3): edge 1 was first confirmed from three known points within
+/// 4e-8 of its first vertex, its normal 1.3e-8 rad off, then again from a disk 0.7 along it,
+/// exactly; the first fit was kept, and where its line met the tiny tangent at the far vertex,
+/// nearly parallel, the corner lay 2.5e-9 inside P, and the walk probed there. Both runs now
+/// take the fit through the extreme members of the two (`Run::refit_union`): the run answers
+/// with no probe inside (16 probes, over its bound of 14.5). Trial 4897 (square, n = 10),
+/// over its bound before (41 probes against 38), answers within it.
+#[test]
+fn a_line_confirmed_again_takes_the_fit_of_both_runs() {
+    let (poly, disk, start) = trial(8920);
+    assert_eq!(poly.len(), 3);
+    check_answer(&poly, disk, start).unwrap();
+    let (poly, disk, start) = trial(4897);
+    assert_eq!(poly.len(), 10);
+    check_one(&poly, disk, start).unwrap();
+}
+
 /// Trial 6901 (near-flat, n = 5): a disk of radius 5e-7 gave a point just past v0 a tangent
 /// 7.5e-3 rad off edge 0, within its error of 1.1e-2; the point read 0 at a corner of ∂R and
 /// was marked a vertex, and its rough line, a chord across the near-flat v1, led the walk
