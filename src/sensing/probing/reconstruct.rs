@@ -379,6 +379,12 @@ const POINT_LINE_TURN: f64 = 0.1;
 /// radians (a condensed disk's tangent from r ≥ 2.4e-7 R, √(2·zero/r) ≤ 1e-2) still leaves the
 /// probe outside P.
 const OFF_LINE: f64 = 1e-2;
+/// How far (in `zero`) a known point may lie inside a probe disk before the two contradict
+/// each other. A zero reading's point is the probed corner itself, while the reading only says
+/// ∂P passes within `zero` of the probe pushed a nudge off it; a point found by a probe off its
+/// line is within two `zero` (`probe_off_line`). At one `zero`, a point 1.27 `zero` inside a
+/// disk ended trial 3427 (near-flat, n = 4) with an error.
+const INSIDE_SLACK: f64 = 3.0;
 /// A feasible arc is closed when its two ends are computed this fraction of `zero` apart or
 /// less (about 1e-14 of D's radius, rounding): an arc that is merely short leaves the contact
 /// anywhere on it. Measured: 1e-3 of `zero` 285 failures of the 10 000, `zero` itself 298.
@@ -1764,7 +1770,7 @@ impl Run<'_> {
                 let (p, d) = if ar == 0.0 { (j, k) } else { (k, j) };
                 let (pc, dc, dr) = (self.e[p].c, self.e[d].c, self.e[d].r);
                 let delta = (pc - dc).norm() - dr;
-                if delta < -tol.zero {
+                if delta < -INSIDE_SLACK * tol.zero {
                     return Err(self.bad(format!(
                         "a known point of the polygon is {:e} inside a probe disk",
                         -delta

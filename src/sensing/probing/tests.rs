@@ -735,6 +735,16 @@ fn a_line_confirmed_again_takes_the_fit_of_both_runs() {
     check_one(&poly, disk, start).unwrap();
 }
 
+/// Trial 3427 (near-flat, n = 4): a known point 1.27 `zero` inside a probe disk was taken for
+/// a contradiction; within `INSIDE_SLACK` it is a point on the circle, and the run answers
+/// within its bound.
+#[test]
+fn a_known_point_a_rounding_inside_a_disk_is_on_its_circle() {
+    let (poly, disk, start) = trial(3427);
+    assert_eq!(poly.len(), 4);
+    check_one(&poly, disk, start).unwrap();
+}
+
 /// Trial 6901 (near-flat, n = 5): a disk of radius 5e-7 gave a point just past v0 a tangent
 /// 7.5e-3 rad off edge 0, within its error of 1.1e-2; the point read 0 at a corner of ∂R and
 /// was marked a vertex, and its rough line, a chord across the near-flat v1, led the walk
