@@ -129,9 +129,19 @@ pub fn largest_inscribed_circle(
     };
     let mut heap = BinaryHeap::new();
     let half = size / 2.0;
-    let (nx, ny) = ((w / size).ceil() as usize, (h / size).ceil() as usize);
-    for i in 0..nx.max(1) {
-        for j in 0..ny.max(1) {
+    // At most 64 cells a side by the choice of `size` (65 for rounding). A region whose extent
+    // is a few subnormals has size / 64 = 0: then one cell, not w / 0 = ∞ of them.
+    let cells = |ext: f64| {
+        let k = (ext / size).ceil();
+        if k.is_finite() && k >= 1.0 {
+            (k as usize).min(65)
+        } else {
+            1
+        }
+    };
+    let (nx, ny) = (cells(w), cells(h));
+    for i in 0..nx {
+        for j in 0..ny {
             let c = Point::new(lo.x + half + i as f64 * size, lo.y + half + j as f64 * size);
             heap.push(mk(c, half));
         }
@@ -188,6 +198,20 @@ mod tests {
     use crate::geometry::{pt, random::star_polygon};
     use rand::{Rng, SeedableRng};
     use rand_chacha::ChaCha8Rng;
+
+    /// Two points a subnormal apart on one line: the cell size rounds to 0, and the grid used
+    /// to be w / 0 = ∞ cells wide (a loop that filled memory until the process was killed).
+    #[test]
+    fn a_region_a_subnormal_wide_has_a_one_cell_grid() {
+        let c = largest_inscribed_circle(&[pt(0.0, 0.0), pt(5e-324, 0.0)], &[], 1e-3);
+        assert_eq!(c.radius, 0.0);
+        let c = largest_inscribed_circle(
+            &[pt(0.0, 1.0), pt(0.0, 1.0 + f64::EPSILON), pt(4e-323, 1.0)],
+            &[],
+            0.0,
+        );
+        assert!(c.radius.is_finite() && c.bound.is_finite());
+    }
 
     #[test]
     fn regular_polygon_radius_is_the_apothem() {
