@@ -1080,15 +1080,7 @@ impl Run<'_> {
         let Some(lim) = refit::Limits::new(&self.tol, self.disk.radius) else {
             return vs;
         };
-        let rs: Vec<refit::Reading> = self
-            .probes
-            .iter()
-            .map(|p| refit::Reading {
-                at: p.point,
-                dist: p.reading,
-            })
-            .collect();
-        match refit::refit(&vs, &rs, &lim) {
+        match refit::refit(&vs, &self.probes, &lim) {
             Some(f)
                 if f.after <= f.before.max(self.tol.zero) && audit::is_convex_ccw(&f.vertices) =>
             {
@@ -2165,31 +2157,26 @@ impl Run<'_> {
             return (nu, h);
         }
         let h2 = u2.dot(&self.e[s].c.coords) - self.e[s].r;
+        // The run behind, s to f: its links take the line, its points' cones the normal.
+        let swap = |a: f64| {
+            if turn(a, n0).abs() <= SAME_NORMAL {
+                nu2
+            } else {
+                a
+            }
+        };
         let mut q = s;
-        while q != f {
-            self.e[q].joined = Some((nu2, h2));
-            let en = &mut self.e[q];
-            if let Some((lo, hi)) = en.lines {
-                let swap = |a: f64| {
-                    if turn(a, n0).abs() <= SAME_NORMAL {
-                        nu2
-                    } else {
-                        a
-                    }
-                };
-                en.lines = Some((swap(lo), swap(hi)));
+        loop {
+            if q != f {
+                self.e[q].joined = Some((nu2, h2));
+            }
+            if let Some((lo, hi)) = self.e[q].lines {
+                self.e[q].lines = Some((swap(lo), swap(hi)));
+            }
+            if q == f {
+                break;
             }
             q = self.next(q);
-        }
-        if let Some((lo, hi)) = self.e[f].lines {
-            let swap = |a: f64| {
-                if turn(a, n0).abs() <= SAME_NORMAL {
-                    nu2
-                } else {
-                    a
-                }
-            };
-            self.e[f].lines = Some((swap(lo), swap(hi)));
         }
         if self.debug {
             eprintln!("union refit from #{s}: ν {n0:.12} -> {nu2:.12}");

@@ -19,15 +19,8 @@
 //! edge may touch the vertex instead and is left out, as is one the answer misses by more than
 //! `loose`. O(m + p log m) for m edges and p readings.
 
-use super::Tolerances;
+use super::{ProbeRecord, Tolerances};
 use crate::geometry::{Point, Vector};
-
-/// One reading: the probe point and its distance to ∂P.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub(super) struct Reading {
-    pub at: Point,
-    pub dist: f64,
-}
 
 /// The refit's limits, as lengths in world units.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -97,8 +90,8 @@ impl Line {
         Vector::new(-self.u.y, self.u.x)
     }
 
-    fn residual(&self, r: &Reading) -> f64 {
-        self.u.dot(&r.at.coords) - self.h - r.dist
+    fn residual(&self, r: &ProbeRecord) -> f64 {
+        self.u.dot(&r.point.coords) - self.h - r.reading
     }
 
     fn cross(&self, o: &Line) -> Option<Point> {
@@ -127,16 +120,16 @@ pub(super) struct Refit {
 
 /// Least squares of u·q − h = f over `rs`: Gauss–Newton in (direction, offset) from `l`, about
 /// the readings' mean foot. `None` if their feet spread less than `spread`.
-fn fit(l: Line, rs: &[Reading], spread: f64) -> Option<Line> {
+fn fit(l: Line, rs: &[ProbeRecord], spread: f64) -> Option<Line> {
     let mut line = l;
     let k = rs.len() as f64;
     for _ in 0..3 {
         let d = line.dir();
-        let mean = rs.iter().map(|r| d.dot(&r.at.coords)).sum::<f64>() / k;
+        let mean = rs.iter().map(|r| d.dot(&r.point.coords)).sum::<f64>() / k;
         let (mut sww, mut swr, mut sr) = (0.0, 0.0, 0.0);
         let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
         for r in rs {
-            let w = d.dot(&r.at.coords) - mean;
+            let w = d.dot(&r.point.coords) - mean;
             let res = line.residual(r);
             sww += w * w;
             swr += w * res;
@@ -168,7 +161,7 @@ fn fit(l: Line, rs: &[Reading], spread: f64) -> Option<Line> {
 
 /// [`fit`], dropping the worst reading while one is left over `fit_tol`; `None` once fewer
 /// than two remain. `rs` is left reordered and shortened.
-fn fit_robust(l: Line, rs: &mut Vec<Reading>, spread: f64, fit_tol: f64) -> Option<Line> {
+fn fit_robust(l: Line, rs: &mut Vec<ProbeRecord>, spread: f64, fit_tol: f64) -> Option<Line> {
     while rs.len() >= 2 {
         let line = fit(l, rs, spread)?;
         let (worst, res) = rs
@@ -265,18 +258,20 @@ impl<'a> Edges<'a> {
 
 /// Refits the edges of the convex, counterclockwise `vs` to the readings `rs` (module docs).
 /// `None` if `vs` has a repeated vertex or fewer than three.
-pub(super) fn refit(vs: &[Point], rs: &[Reading], lim: &Limits) -> Option<Refit> {
+pub(super) fn refit(vs: &[Point], rs: &[ProbeRecord], lim: &Limits) -> Option<Refit> {
     let m = vs.len();
     let edges = Edges::new(vs)?;
     let lines = &edges.lines;
-    let mut touch: Vec<(usize, Reading)> = Vec::new();
-    for r in rs.iter().filter(|r| r.dist >= 0.0) {
-        let Some((t, gt)) = edges.nearest(r.at) else {
+    // (edge, index in `rs`) of each reading that touches the inside of an edge.
+    let mut touch: Vec<(usize, usize)> = Vec::new();
+    for (i, r) in rs.iter().enumerate().filter(|(_, r)| r.reading >= 0.0) {
+        let Some((t, gt)) = edges.nearest(r.point) else {
             continue;
         };
-        let s = lines[t].dir().dot(&(r.at - vs[t]));
-        if s >= lim.margin && s <= edges.len(t) - lim.margin && (gt - r.dist).abs() <= lim.loose {
-            touch.push((t, *r));
+        let s = lines[t].dir().dot(&(r.point - vs[t]));
+        if s >= lim.margin && s <= edges.len(t) - lim.margin && (gt - r.reading).abs() <= lim.loose
+        {
+            touch.push((t, i));
         }
     }
     // The readings by edge (a counting sort: `start[t]..start[t + 1]` are edge t's).
@@ -287,16 +282,10 @@ pub(super) fn refit(vs: &[Point], rs: &[Reading], lim: &Limits) -> Option<Refit>
     for t in 0..m {
         start[t + 1] += start[t];
     }
-    let mut by_edge = vec![
-        Reading {
-            at: edges.c,
-            dist: 0.0
-        };
-        touch.len()
-    ];
+    let mut by_edge = vec![0usize; touch.len()];
     let mut fill = start.clone();
-    for &(t, r) in &touch {
-        by_edge[fill[t]] = r;
+    for &(t, i) in &touch {
+        by_edge[fill[t]] = i;
         fill[t] += 1;
     }
     let mut new = lines.clone();
@@ -304,7 +293,7 @@ pub(super) fn refit(vs: &[Point], rs: &[Reading], lim: &Limits) -> Option<Refit>
     let mut kept = Vec::new();
     for t in (0..m).filter(|&t| start[t + 1] - start[t] >= 2) {
         kept.clear();
-        kept.extend_from_slice(&by_edge[start[t]..start[t + 1]]);
+        kept.extend(by_edge[start[t]..start[t + 1]].iter().map(|&i| rs[i]));
         let spread = lim.min_spread.max(lim.spread_frac * edges.len(t));
         if let Some(l) = fit_robust(lines[t], &mut kept, spread, lim.fit_tol) {
             for r in &kept {
@@ -351,10 +340,11 @@ mod tests {
     }
 
     /// The exact reading at q, from the polygon's own distance (not from the refit's lines).
-    fn reading(p: &crate::geometry::Polygon, q: Point) -> Reading {
-        Reading {
-            at: q,
-            dist: p.boundary_distance(&q),
+    fn reading(p: &crate::geometry::Polygon, q: Point) -> ProbeRecord {
+        ProbeRecord {
+            index: 0,
+            point: q,
+            reading: p.boundary_distance(&q),
         }
     }
 
@@ -364,7 +354,7 @@ mod tests {
         rng: &mut ChaCha8Rng,
         p: &crate::geometry::Polygon,
         per_edge: usize,
-    ) -> Vec<Reading> {
+    ) -> Vec<ProbeRecord> {
         let vs = p.vertices();
         let (m, sz) = (vs.len(), size(p));
         let mut rs = Vec::new();
@@ -535,7 +525,7 @@ mod tests {
             Point::new(0.0, 1.0),
         ];
         let p = crate::geometry::Polygon::new(vs.to_vec()).expect("a square");
-        let mut rs: Vec<Reading> = (0..3)
+        let mut rs: Vec<ProbeRecord> = (0..3)
             .map(|i| reading(&p, Point::new(1.0 + 1e-4 * i as f64, -0.1)))
             .collect();
         for (a, b) in [(vs[1], vs[2]), (vs[2], vs[3]), (vs[3], vs[0])] {
