@@ -401,6 +401,9 @@ const CHORD_MIN: f64 = 1e-6;
 const LINE_END_ZERO: f64 = 3.0;
 /// The largest error (× R) a vertex hidden between the members of a confirmed line may cause.
 const LINE_ERROR: f64 = 1e-7;
+/// A corner of ∂R this many zero tolerances from a vertex, along the line leaving it, is the
+/// vertex itself to the readings' precision (`Run::crowds_vertex`).
+const CROWD_ZERO: f64 = 10.0;
 /// ... and at least this many tangency tolerances apart.
 const SEPARATE: f64 = 1000.0;
 /// A disk between members, smaller than its distance to them, forces its contact onto the
@@ -2659,13 +2662,18 @@ impl Run<'_> {
                     self.settle(v)?;
                     continue;
                 }
-                Corner::Meet { x, .. }
-                    if (x - self.e[j].c).norm() <= self.tol.point
-                        || (self.e[k].is_point() && (x - self.e[k].c).norm() <= self.tol.point) =>
+                Corner::Meet {
+                    x, on_i, on_k, nk, ..
+                } if (x - self.e[j].c).norm() <= self.tol.point
+                    || (self.e[k].is_point() && (x - self.e[k].c).norm() <= self.tol.point)
+                    || (matches!((on_i, on_k), (Piece::Out, Piece::In))
+                        && self.crowds_vertex(j, k, x, nk)?) =>
                 {
-                    // The corner is a known point: probing it tells nothing. Probe ∂S(k)
-                    // halfway between j and k instead, on k's arriving line: a disk there
-                    // touches ∂P between the two, away from both. A point k with no supporting
+                    // The corner is a known point: probing it tells nothing (or it lies so
+                    // close to the vertex j that a disk there could confirm no line from j,
+                    // `crowds_vertex`). Probe ∂S(k) halfway between j and k instead, on k's
+                    // arriving line: a disk there touches ∂P between the two, away from both.
+                    // A point k with no supporting
                     // line arrives on the chord from j, which may cross P: then take j's leaving
                     // line, a supporting line, if j has one. The probe stands off the line
                     // (`probe_off_line`): the line may be a tangent known only roughly.
@@ -2871,6 +2879,36 @@ impl Run<'_> {
             return None;
         };
         closed_arc(x0, ni, a0, x1, a1, nk, self.tol.zero).map(|x| (x, ni))
+    }
+
+    /// Whether the corner x, where vertex j's leaving line enters disk k's shadow by k's
+    /// arriving line, lies too close to j for a disk probed there to help confirm the next
+    /// edge. Such a disk touches ∂P about as far from j along the line as x is, and as the
+    /// middle member of a run from j to k's tangent point it would have to be
+    /// `determines_line`'s gap (the tilt bound LINE_ERROR over the run's span, and at least
+    /// `SEPARATE` τ) from j: closer, it confirms nothing, and the walk probes again beside it
+    /// (trial 43 of the 10 000, a near-flat pentagon: three probes within 3e-5 of v0 where the
+    /// leaving line, a Phase 1 disk's tangent, met the line from a point past the near-flat v1
+    /// to the next disk 1.9e-5 outside P). The walk then probes halfway to k instead, as where
+    /// the corner is a known point. Not where x is within 10 `zero` of j (along the line), as
+    /// a probe at x would read j itself, nor where k's tangent point is within four gaps.
+    fn crowds_vertex(&self, j: usize, k: usize, x: Point, nk: f64) -> Result<bool, ProbingError> {
+        let (ej, ek) = (&self.e[j], &self.e[k]);
+        if !(ej.is_point() && ej.vertex && !ek.is_point()) {
+            return Ok(false);
+        }
+        let along = self.trig.w(nk).dot(&(x - ej.c)).abs();
+        if along <= CROWD_ZERO * self.tol.zero {
+            return Ok(false);
+        }
+        let span = (self.chain(k)?.a - ej.c).norm();
+        let spread = self.tol.tangent / (LINE_ERROR * self.disk.radius);
+        let gap = (spread * span).max(SEPARATE * self.tol.tangent);
+        let crowds = along < gap && span > 4.0 * gap;
+        if crowds && self.debug {
+            eprintln!("corner {along:e} from vertex #{j}, within the gap {gap:e}: halfway to #{k}");
+        }
+        Ok(crowds)
     }
 
     /// The known-point case's probe where j is a vertex and k a measured point just past it

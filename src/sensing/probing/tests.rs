@@ -679,10 +679,11 @@ fn the_walk_comes_round_to_its_first_edge() {
     assert_eq!(poly.len(), 12);
     check_answer(&poly, disk, start).unwrap();
     // Trial 8484 (short edges, n = 12): the two fits of the first edge differ in offset by
-    // 106 `zero`; it answers in 57 probes (bound 44, budget 68).
+    // 106 `zero`; it answered in 57 probes (bound 44, budget 68), and since a corner crowding
+    // a vertex is probed halfway (`Run::crowds_vertex`) within its bound.
     let (poly, disk, start) = trial(8484);
     assert_eq!(poly.len(), 12);
-    check_answer(&poly, disk, start).unwrap();
+    check_one(&poly, disk, start).unwrap();
 }
 
 /// Trials 1285 (near-flat, n = 9) and 8242 (near-flat, n = 20): the walk places a near-flat
@@ -723,16 +724,34 @@ fn the_refit_places_near_flat_vertices_from_every_reading() {
 /// exactly; the first fit was kept, and where its line met the tiny tangent at the far vertex,
 /// nearly parallel, the corner lay 2.5e-9 inside P, and the walk probed there. Both runs now
 /// take the fit through the extreme members of the two (`Run::refit_union`): the run answers
-/// with no probe inside (16 probes, over its bound of 14.5). Trial 4897 (square, n = 10),
-/// over its bound before (41 probes against 38), answers within it.
+/// with no probe inside (16 probes, over its bound of 14.5; 14 since a corner crowding a
+/// vertex is probed halfway, `Run::crowds_vertex`). Trial 4897 (square, n = 10), over its
+/// bound before (41 probes against 38), answers within it.
 #[test]
 fn a_line_confirmed_again_takes_the_fit_of_both_runs() {
     let (poly, disk, start) = trial(8920);
     assert_eq!(poly.len(), 3);
-    check_answer(&poly, disk, start).unwrap();
+    check_one(&poly, disk, start).unwrap();
     let (poly, disk, start) = trial(4897);
     assert_eq!(poly.len(), 10);
     check_one(&poly, disk, start).unwrap();
+}
+
+/// Trials 43, 2446 and 7684 (near-flat, n = 5), 6119 (thin, n = 3) and 5307 (short edges,
+/// n = 4) each went over their bound by one probe. The corner after a vertex (in the first
+/// four one found without a probe, where its feasible arc closed), where the vertex's leaving
+/// line met the next disk's arriving line, lay 1.5e-5 to 3e-5 from it (6.5e-9 in 5307), too
+/// close for the disk probed there to confirm the next edge, and the walk took two more
+/// probes beside it. The
+/// walk now probes halfway to the next disk (`Run::crowds_vertex`), and each run answers
+/// within its bound. The runs are checked against the generating polygon, vertex by vertex.
+#[test]
+fn a_corner_crowding_a_vertex_is_probed_halfway() {
+    for (t, n) in [(43, 5), (2446, 5), (7684, 5), (6119, 3), (5307, 4)] {
+        let (poly, disk, start) = trial(t);
+        assert_eq!(poly.len(), n);
+        check_one(&poly, disk, start).unwrap_or_else(|e| panic!("trial {t}: {e}"));
+    }
 }
 
 /// Trial 3427 (near-flat, n = 4): a known point 1.27 `zero` inside a probe disk was taken for
@@ -749,13 +768,14 @@ fn a_known_point_a_rounding_inside_a_disk_is_on_its_circle() {
 /// 7.5e-3 rad off edge 0, within its error of 1.1e-2; the point read 0 at a corner of ∂R and
 /// was marked a vertex, and its rough line, a chord across the near-flat v1, led the walk
 /// round a five-probe cycle until the budget ran out. When edge 0 is confirmed through it, the
-/// rough line and the vertex mark give way to the edge (`Run::join`): the run answers, in 27
-/// probes (over its bound of 21.5, within the budget of 40).
+/// rough line and the vertex mark give way to the edge (`Run::join`): the run answered, in 27
+/// probes (over its bound of 21.5), and since a corner crowding a vertex is probed halfway
+/// (`Run::crowds_vertex`) in 21.
 #[test]
 fn a_rough_tangent_does_not_keep_a_false_vertex() {
     let (poly, disk, start) = trial(6901);
     assert_eq!(poly.len(), 5);
-    check_answer(&poly, disk, start).unwrap();
+    check_one(&poly, disk, start).unwrap();
 }
 
 /// Trial 14892 of 30 000 (short edges, n = 6): the walk confirmed the edge after v1, which
