@@ -395,6 +395,9 @@ const TN_MATCH: f64 = 1e-9;
 const REFIT: f64 = 1e-6;
 /// Edges whose fitted lines turn by less than this (radians) are one edge.
 const MERGE_TURN: f64 = 1e-5;
+/// ... unless a point between lies farther than this many zero tolerances off the merged
+/// edge's line: then the break is a vertex turning by that little (trial 1774, 9.8e-6 rad).
+const MERGE_FIT: f64 = 100.0;
 /// An edge's line is the chord of its extreme members when they are this far apart (× R).
 const CHORD_MIN: f64 = 1e-6;
 /// At the end of a confirmed line a reading up to this many zero tolerances is the vertex.
@@ -2552,6 +2555,8 @@ impl Run<'_> {
             // (point, push, link after, zero threshold, whether the point is a corner of ∂R)
             // How far the probe stands off its line (`probe_off_line`), if it does.
             let mut off = None;
+            // Which step of the walk chose the probe, for the debug trace.
+            let mut step = "corner";
             let (x, nrm, after, zero, at_corner) = match c {
                 Corner::Meet {
                     on_k: Piece::Arc(_),
@@ -2642,6 +2647,7 @@ impl Run<'_> {
                         } => (x, self.trig.u(phi) + self.trig.u(nk), true),
                         _ => (chk.b, self.trig.u(chk.nout), false),
                     };
+                    step = "case c";
                     (x, n, k, self.tol.zero, q)
                 }
                 Corner::Meet {
@@ -2700,6 +2706,7 @@ impl Run<'_> {
                         }
                     };
                     off = Some((OFF_LINE * half).max(self.tol.nudge));
+                    step = "halfway";
                     (x, self.trig.u(n), j, self.tol.zero, false)
                 }
                 Corner::Meet {
@@ -2711,6 +2718,7 @@ impl Run<'_> {
                     // region. A reading within a few nudges there is the vertex ending the
                     // edge (the corner is on ∂P and the edge cannot run past it).
                     let (x, n) = self.corner_probe(&c);
+                    step = "case b";
                     (x, n, j, LINE_END_ZERO * self.tol.zero, Self::is_sharp(&c))
                 }
                 _ => {
@@ -2758,6 +2766,9 @@ impl Run<'_> {
                 stalls = 0;
             }
             last = Some(x);
+            if self.debug {
+                eprintln!("walk: {step} at j=#{j}, k=#{k}");
+            }
             match off {
                 Some(off) => self.probe_off_line(x, nrm, off, after)?,
                 None => self.probe_at_zero(x, nrm, after, zero, at_corner)?,
@@ -3018,7 +3029,8 @@ impl Run<'_> {
     /// members that are not vertices, where those fit the chord of its two vertices, else that
     /// chord; consecutive edges whose refitted lines turn
     /// by less than `MERGE_TURN` are one edge (the same edge confirmed twice, its fits differing
-    /// by rounding); a vertex is the intersection of the lines of its two edges.
+    /// by rounding) if the merged edge's line passes within `MERGE_FIT` zero tolerances of every
+    /// point between; a vertex is the intersection of the lines of its two edges.
     fn vertices(&self) -> Result<Vec<Point>, ProbingError> {
         let start = self
             .any_joined()
@@ -3088,6 +3100,8 @@ impl Run<'_> {
             }
             (nu, h, un)
         };
+        // Breaks whose merge was refused.
+        let mut kept: Vec<usize> = Vec::new();
         loop {
             let nb = breaks.len();
             if nb < 3 {
@@ -3096,13 +3110,25 @@ impl Run<'_> {
             let lines: Vec<(f64, f64, Vector)> = (0..nb)
                 .map(|t| fit(breaks[t], breaks[(t + 1) % nb]))
                 .collect();
-            // Drop the break of the flattest turn below MERGE_TURN, then refit.
+            // Drop the break of the flattest turn below MERGE_TURN, then refit, unless the
+            // line of the merged edge misses a point between (a vertex turning that little).
             let flat = (0..nb)
                 .map(|t| (t, turn(lines[(t + nb - 1) % nb].0, lines[t].0).abs()))
-                .filter(|&(_, a)| a < MERGE_TURN)
+                .filter(|&(t, a)| a < MERGE_TURN && !kept.contains(&breaks[t]))
                 .min_by(|a, b| a.1.total_cmp(&b.1));
             if let Some((t, _)) = flat {
-                breaks.remove(t);
+                let (a, b) = (breaks[(t + nb - 1) % nb], breaks[(t + 1) % nb]);
+                let (_, h, un) = fit(a, b);
+                let len = (b + m - a) % m;
+                let misses = (1..len).any(|o| {
+                    let c = self.e[ring[(a + o) % m]].c;
+                    (un.dot(&c.coords) - h).abs() > MERGE_FIT * self.tol.zero
+                });
+                if misses {
+                    kept.push(breaks[t]);
+                } else {
+                    breaks.remove(t);
+                }
                 continue;
             }
             let mut vs = Vec::with_capacity(nb);

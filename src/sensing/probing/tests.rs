@@ -754,6 +754,28 @@ fn a_corner_crowding_a_vertex_is_probed_halfway() {
     }
 }
 
+/// Trial 1774 (square, n = 5): v2 turns by 9.8e-6 rad, below `MERGE_TURN` (1e-5), and the
+/// final fit took its two edges for one edge confirmed twice: the answer had four vertices,
+/// 2e-6 from the readings beside v2, and the run ended with a contradiction. The merged line
+/// misses those points by far more than `MERGE_FIT` zero tolerances, so the break stays a
+/// vertex, and the run matches the generating polygon's five vertices within its bound.
+#[test]
+fn a_vertex_turning_by_less_than_the_merge_turn_is_kept() {
+    let (poly, disk, start) = trial(1774);
+    assert_eq!(poly.len(), 5);
+    let v = poly.vertices();
+    let turns: Vec<f64> = (0..5)
+        .map(|i| {
+            let (a, b, c) = (v[(i + 4) % 5], v[i], v[(i + 1) % 5]);
+            let (d1, d2) = (b - a, c - b);
+            (d1.x * d2.y - d1.y * d2.x).atan2(d1.dot(&d2)).abs()
+        })
+        .collect();
+    let flattest = turns.iter().copied().fold(f64::INFINITY, f64::min);
+    assert!(flattest < 1e-5, "the flattest turn is {flattest:e}");
+    check_one(&poly, disk, start).unwrap();
+}
+
 /// Trial 3427 (near-flat, n = 4): a known point 1.27 `zero` inside a probe disk was taken for
 /// a contradiction; within `INSIDE_SLACK` it is a point on the circle, and the run answers
 /// within its bound.
