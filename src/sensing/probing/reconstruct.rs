@@ -1774,7 +1774,11 @@ impl Run<'_> {
                         -delta
                     )));
                 }
-                if delta > tol.zero {
+                // A disk too small to fix its tangent at p (`POINT_LINE_TURN`) says only that
+                // ∂P passes within r of its centre, and a known point within r of its circle
+                // says as much: the disk is condensed into it. Left beside it, the walk probed
+                // the disk's feasible arc again and read p once more (trial 8134).
+                if delta > tol.zero && (delta > dr || self.tangent_error(dr) <= POINT_LINE_TURN) {
                     return Ok(None);
                 }
                 let nu = ang(dc - pc);

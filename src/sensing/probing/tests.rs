@@ -776,6 +776,21 @@ fn a_vertex_turning_by_less_than_the_merge_turn_is_kept() {
     check_one(&poly, disk, start).unwrap();
 }
 
+/// Trial 8134 (near-flat, n = 11): a disk of radius 1.3e-9, too small to fix its tangent,
+/// stood beside a zero reading 5.6e-11 (2.3 `zero`) outside its circle at v0, and the walk
+/// probed the disk's feasible arc and read v0 once more: 41 probes against a bound of 40.5.
+/// A known point within a tiny disk's own radius of its circle now takes the disk's place:
+/// 40 probes. Trials 105 (short edges, n = 6) and 9331 (near-flat, n = 10), which ran out of
+/// their budgets of 44 and 60, answer in 24 and 38 probes, within their bounds.
+#[test]
+fn a_tiny_disk_beside_a_known_point_gives_way_to_it() {
+    for (t, n) in [(8134, 11), (105, 6), (9331, 10)] {
+        let (poly, disk, start) = trial(t);
+        assert_eq!(poly.len(), n);
+        check_one(&poly, disk, start).unwrap_or_else(|e| panic!("trial {t}: {e}"));
+    }
+}
+
 /// Trial 3427 (near-flat, n = 4): a known point 1.27 `zero` inside a probe disk was taken for
 /// a contradiction; within `INSIDE_SLACK` it is a point on the circle, and the run answers
 /// within its bound.
