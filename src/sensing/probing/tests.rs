@@ -840,7 +840,7 @@ fn a_stray_disk_through_a_known_point_is_dropped() {
 /// PROBE_DEBUG=1` to trace one, and `PROBE_DUMP_FROM=k` to print the ring near each probe
 /// after the k-th, `PROBE_DUMP_ALL=1` the whole ring).
 #[test]
-#[ignore = "Algorithm 1 fails on about 0.5% of random polygons (see docs/probing.md, Status)"]
+#[ignore = "Algorithm 1 fails on about 0.4% of random polygons (see docs/probing.md, Status)"]
 fn ten_thousand_random_polygons() {
     let trials: usize = std::env::var("PROBE_TRIALS")
         .ok()
