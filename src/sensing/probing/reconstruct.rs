@@ -2006,11 +2006,7 @@ impl Run<'_> {
         ts.extend(run.iter().map(|&m| d.dot(&self.touch(m, un).coords)));
         let span = ts[ts.len() - 1] - ts[0];
         let sep = SEPARATE * self.tol.tangent;
-        // A vertex hidden between members at distances a and b from a middle one, over a run
-        // of length L, tilts the line unseen by up to tangent·L/min(a, b): keep that below
-        // LINE_ERROR × R.
-        let spread = self.tol.tangent / (LINE_ERROR * self.disk.radius);
-        let gap = (spread * span).max(sep);
+        let gap = self.member_gap(span);
         if self.measured_pair_and_another(run, &ts, gap) {
             return true;
         }
@@ -2039,6 +2035,15 @@ impl Run<'_> {
                 false
             }
         })
+    }
+
+    /// How far a middle member of a run of length `span` must be from the members on either
+    /// side for [`Self::determines_line`]: a vertex hidden between members at distances a and
+    /// b from a middle one, over a run of length L, tilts the line unseen by up to
+    /// tangent·L/min(a, b), kept below LINE_ERROR × R; and at least `SEPARATE` τ.
+    fn member_gap(&self, span: f64) -> f64 {
+        let spread = self.tol.tangent / (LINE_ERROR * self.disk.radius);
+        (spread * span).max(SEPARATE * self.tol.tangent)
     }
 
     /// Whether a line resting on m's condensed tangent (error `err`, m at `tm` along the line)
@@ -2749,6 +2754,7 @@ impl Run<'_> {
                                 off = None;
                                 (x, nrm, after, zero, at_corner) =
                                     (y, n, i, self.tol.zero, Self::is_sharp(&c));
+                                step = "stall, elsewhere";
                                 found = true;
                                 break;
                             }
@@ -2900,8 +2906,7 @@ impl Run<'_> {
     /// arriving line, lies too close to j for a disk probed there to help confirm the next
     /// edge. Such a disk touches ∂P about as far from j along the line as x is, and as the
     /// middle member of a run from j to k's tangent point it would have to be
-    /// `determines_line`'s gap (the tilt bound LINE_ERROR over the run's span, and at least
-    /// `SEPARATE` τ) from j: closer, it confirms nothing, and the walk probes again beside it
+    /// `member_gap` from j: closer, it confirms nothing, and the walk probes again beside it
     /// (trial 43 of the 10 000, a near-flat pentagon: three probes within 3e-5 of v0 where the
     /// leaving line, a Phase 1 disk's tangent, met the line from a point past the near-flat v1
     /// to the next disk 1.9e-5 outside P). The walk then probes halfway to k instead, as where
@@ -2917,8 +2922,7 @@ impl Run<'_> {
             return Ok(false);
         }
         let span = (self.chain(k)?.a - ej.c).norm();
-        let spread = self.tol.tangent / (LINE_ERROR * self.disk.radius);
-        let gap = (spread * span).max(SEPARATE * self.tol.tangent);
+        let gap = self.member_gap(span);
         let crowds = along < gap && span > 4.0 * gap;
         if crowds && self.debug {
             eprintln!("corner {along:e} from vertex #{j}, within the gap {gap:e}: halfway to #{k}");
@@ -3106,14 +3110,18 @@ impl Run<'_> {
         };
         // Breaks whose merge was refused.
         let mut kept: Vec<usize> = Vec::new();
+        let fits = |breaks: &[usize]| -> Vec<(f64, f64, Vector)> {
+            let nb = breaks.len();
+            (0..nb)
+                .map(|t| fit(breaks[t], breaks[(t + 1) % nb]))
+                .collect()
+        };
+        let mut lines = fits(&breaks);
         loop {
             let nb = breaks.len();
             if nb < 3 {
                 return Err(self.bad(format!("only {nb} vertices were confirmed")));
             }
-            let lines: Vec<(f64, f64, Vector)> = (0..nb)
-                .map(|t| fit(breaks[t], breaks[(t + 1) % nb]))
-                .collect();
             // Drop the break of the flattest turn below MERGE_TURN, then refit, unless the
             // line of the merged edge misses a point between (a vertex turning that little).
             let flat = (0..nb)
@@ -3132,6 +3140,7 @@ impl Run<'_> {
                     kept.push(breaks[t]);
                 } else {
                     breaks.remove(t);
+                    lines = fits(&breaks);
                 }
                 continue;
             }

@@ -648,6 +648,16 @@ fn random_case(rng: &mut ChaCha8Rng, t: usize) -> (Family, Polygon, Disk, f64) {
     (fam, poly, disk, start)
 }
 
+/// Trials (t, n) of [`ten_thousand_random_polygons`], each an n-gon that must match and stay
+/// within its bound ([`check_one`]).
+fn check_trials(cases: &[(usize, usize)]) {
+    for &(t, n) in cases {
+        let (poly, disk, start) = trial(t);
+        assert_eq!(poly.len(), n, "trial {t}");
+        check_one(&poly, disk, start).unwrap_or_else(|e| panic!("trial {t}: {e}"));
+    }
+}
+
 /// Trial t of [`ten_thousand_random_polygons`].
 fn trial(t: usize) -> (Polygon, Disk, f64) {
     let mut rng = ChaCha8Rng::seed_from_u64(1);
@@ -747,11 +757,7 @@ fn a_line_confirmed_again_takes_the_fit_of_both_runs() {
 /// within its bound. The runs are checked against the generating polygon, vertex by vertex.
 #[test]
 fn a_corner_crowding_a_vertex_is_probed_halfway() {
-    for (t, n) in [(43, 5), (2446, 5), (7684, 5), (6119, 3), (5307, 4)] {
-        let (poly, disk, start) = trial(t);
-        assert_eq!(poly.len(), n);
-        check_one(&poly, disk, start).unwrap_or_else(|e| panic!("trial {t}: {e}"));
-    }
+    check_trials(&[(43, 5), (2446, 5), (7684, 5), (6119, 3), (5307, 4)]);
 }
 
 /// Trial 1774 (square, n = 5): v2 turns by 9.8e-6 rad, below `MERGE_TURN` (1e-5), and the
@@ -784,11 +790,7 @@ fn a_vertex_turning_by_less_than_the_merge_turn_is_kept() {
 /// their budgets of 44 and 60, answer in 24 and 38 probes, within their bounds.
 #[test]
 fn a_tiny_disk_beside_a_known_point_gives_way_to_it() {
-    for (t, n) in [(8134, 11), (105, 6), (9331, 10)] {
-        let (poly, disk, start) = trial(t);
-        assert_eq!(poly.len(), n);
-        check_one(&poly, disk, start).unwrap_or_else(|e| panic!("trial {t}: {e}"));
-    }
+    check_trials(&[(8134, 11), (105, 6), (9331, 10)]);
 }
 
 /// Trial 3427 (near-flat, n = 4): a known point 1.27 `zero` inside a probe disk was taken for
