@@ -139,6 +139,7 @@ fn undecided(e: &ProbingError) -> bool {
         ProbingError::Inconsistent { .. }
             | ProbingError::ProbeInside { .. }
             | ProbingError::BudgetExceeded { .. }
+            | ProbingError::Repeating { .. }
             | ProbingError::NotIdentified { .. }
     )
 }

@@ -4,9 +4,12 @@ use crate::geometry::Point;
 
 /// Why [`super::reconstruct`] or [`super::identify`] stopped without an answer.
 ///
-/// With exact readings these never occur for a convex polygon strictly inside the known disk;
-/// with noisy readings ([`super::NoisyOracle`]) `Inconsistent`, `ProbeInside` and `BudgetExceeded`
-/// are the documented ways the algorithms report that the readings cannot be reconciled.
+/// With exact arithmetic and exact readings none but the input errors (`BadDisk`, `BadOption`,
+/// `BadReading`, `NotInsideDisk`, `BadKnownSet`) would occur for a convex polygon strictly
+/// inside the known disk. In floating point a few near-degenerate polygons still end in
+/// `Inconsistent`, `ProbeInside`, `Repeating` or `BudgetExceeded` (docs/probing.md, Status);
+/// with noisy readings ([`super::NoisyOracle`]) these are the documented ways the algorithms
+/// report that the readings cannot be reconciled.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum ProbingError {
     /// The known disk is not a finite disk of positive radius.
@@ -63,6 +66,18 @@ pub enum ProbingError {
     BudgetExceeded {
         /// The budget.
         budget: usize,
+    },
+    /// The walk kept asking for points it had already probed, whose readings it knew, without
+    /// a new probe in between: it repeats itself and would never end. Reported after
+    /// a fixed number of such rereads in a row, without spending the budget.
+    #[error("the walk repeats itself after {probes} probes: it asked {rereads} times in a row for points already probed, the last at ({}, {})", point.x, point.y)]
+    Repeating {
+        /// Probes used.
+        probes: usize,
+        /// Rereads in a row when it stopped.
+        rereads: usize,
+        /// The last point asked for.
+        point: Point,
     },
     /// The known set Γ is empty or holds an unusable polygon; the message names it.
     #[error("known set: {0}")]

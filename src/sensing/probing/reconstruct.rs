@@ -262,6 +262,12 @@ pub fn reconstruct_traced(
         audit_probes: 0,
         refit: opts.refit,
         refit_edges: 0,
+        read_before: std::collections::HashMap::with_capacity_and_hasher(
+            cap.min(opts.max_probes),
+            BitsHash,
+        ),
+        rereads: 0,
+        asked: arrayvec::ArrayVec::new(),
     };
     let outcome = run.go(opts.start_angle).and_then(|v| {
         if opts.verify {
@@ -407,6 +413,9 @@ const LINE_ERROR: f64 = 1e-7;
 /// A corner of ∂R this many zero tolerances from a vertex, along the line leaving it, is the
 /// vertex itself to the readings' precision (`Run::crowds_vertex`).
 const CROWD_ZERO: f64 = 10.0;
+/// How many readings in a row the walk may take from points it has already probed before the
+/// run stops as repeating itself.
+const REREADS: usize = 64;
 /// ... and at least this many tangency tolerances apart.
 const SEPARATE: f64 = 1000.0;
 /// A disk between members, smaller than its distance to them, forces its contact onto the
@@ -892,6 +901,45 @@ struct Run<'o> {
     /// Whether to refit the answer, and how many edges the refit fitted.
     refit: bool,
     refit_edges: usize,
+    /// Every point probed so far (by its bits) and its reading: the walk may ask for a point
+    /// it has already probed, and the reading is then known without a probe.
+    read_before: std::collections::HashMap<(u64, u64), f64, BitsHash>,
+    /// Readings answered from `read_before` since the last real probe.
+    rereads: usize,
+    /// The last few points asked for, probed or reread, latest last (Phase 1 skips them).
+    asked: arrayvec::ArrayVec<Point, 4>,
+}
+
+/// A hasher for [`Run::read_before`]'s keys, two f64 bit patterns: a multiply-and-rotate per
+/// word, as a probe point's low bits vary freely.
+#[derive(Clone, Copy, Default)]
+struct BitsHash;
+
+impl std::hash::BuildHasher for BitsHash {
+    type Hasher = BitsHasher;
+    fn build_hasher(&self) -> BitsHasher {
+        BitsHasher(0)
+    }
+}
+
+struct BitsHasher(u64);
+
+impl std::hash::Hasher for BitsHasher {
+    fn finish(&self) -> u64 {
+        self.0
+    }
+    fn write(&mut self, bytes: &[u8]) {
+        for c in bytes.chunks(8) {
+            let mut w = [0u8; 8];
+            w[..c.len()].copy_from_slice(c);
+            self.write_u64(u64::from_le_bytes(w));
+        }
+    }
+    fn write_u64(&mut self, x: u64) {
+        self.0 = (self.0 ^ x)
+            .wrapping_mul(0x9E37_79B9_7F4A_7C15)
+            .rotate_left(29);
+    }
 }
 
 impl Run<'_> {
@@ -943,13 +991,41 @@ impl Run<'_> {
 
     /// Probes x pushed `nudge` along `nrm` and returns the reading (0 within `zero`).
     fn read(&mut self, x: Point, nrm: Vector) -> Result<f64, ProbingError> {
+        if self.asked.is_full() {
+            self.asked.remove(0);
+        }
+        self.asked.push(x);
+        let slot = match self.read_before.entry((x.x.to_bits(), x.y.to_bits())) {
+            std::collections::hash_map::Entry::Occupied(o) => {
+                // The same point again: its reading is known (a deterministic probe reads the
+                // same), and costs no probe. The walk may ask again after the ring changed;
+                // where it asks only for points it knows, round after round, it repeats
+                // itself and cannot end.
+                let f = *o.get();
+                self.rereads += 1;
+                if self.debug {
+                    eprintln!("reread at ({:.12}, {:.12}) -> {f:e}", x.x, x.y);
+                }
+                if self.rereads > REREADS {
+                    return Err(ProbingError::Repeating {
+                        probes: self.probes.len(),
+                        rereads: self.rereads,
+                        point: x,
+                    });
+                }
+                return Ok(f);
+            }
+            std::collections::hash_map::Entry::Vacant(v) => v,
+        };
         if self.probes.len() >= self.budget {
             return Err(ProbingError::BudgetExceeded {
                 budget: self.budget,
             });
         }
+        self.rereads = 0;
         let index = self.probes.len();
         let f = self.oracle.probe(x);
+        slot.insert(f);
         if self.debug {
             eprintln!(
                 "probe {index} at ({:.12}, {:.12}) nrm {nrm:?} -> {f:e}",
@@ -2481,12 +2557,12 @@ impl Run<'_> {
                 i = self.next(i);
             }
             let mut pick: Option<(usize, Corner, u8)> = None;
-            // A corner probed among the last few probes would read what it read then.
-            let recent: Vec<Point> = self.probes.iter().rev().take(4).map(|p| p.point).collect();
+            // A corner asked for among the last few probes would read what it read then.
             for &i in &order {
                 let c = self.corner(i)?;
                 let (y, _) = self.corner_probe(&c);
-                if recent
+                if self
+                    .asked
                     .iter()
                     .any(|p| (p - y).norm() <= 2.0 * self.tol.nudge + self.tol.point)
                 {

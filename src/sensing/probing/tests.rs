@@ -64,13 +64,17 @@ fn check_one(poly: &Polygon, disk: Disk, start: f64) -> Result<Reconstruction, S
     Ok(r)
 }
 
-/// [`check_one`] without the bound: the run answers within 4n + 20 probes, matches the true
-/// polygon to 1e-7 of its size and never probes inside.
+/// [`check_one`] without the bound: the run answers within 4n + 20 probes (`PROBE_BUDGET=m`:
+/// m, to see where a run over the budget would end), matches the true polygon to 1e-7 of its
+/// size and never probes inside.
 fn check_answer(poly: &Polygon, disk: Disk, start: f64) -> Result<Reconstruction, String> {
     let mut o = PolygonOracle::new(poly.clone());
     let opts = ProbeOptions {
         start_angle: start,
-        max_probes: 4 * poly.len() + 20,
+        max_probes: std::env::var("PROBE_BUDGET")
+            .ok()
+            .and_then(|v| v.parse().ok())
+            .unwrap_or(4 * poly.len() + 20),
         ..Default::default()
     };
     let r = reconstruct(&mut o, disk, &opts).map_err(|e| format!("{e}"))?;
@@ -658,6 +662,51 @@ fn check_trials(cases: &[(usize, usize)]) {
     }
 }
 
+/// Trials 5847 (short edges, n = 6) and 5190 (short edges, n = 9) walk round a loop of points
+/// they have already probed: the same two probe points, one after the other, while the ring
+/// only gains copies of their disks. A point probed before is not probed again (its reading is
+/// known), so the loop costs no probes, and the run stops as repeating itself after
+/// `REREADS` rereads in a row, with the default budget of 100 000 probes untouched. Were each
+/// turn probed again, the run would spend the whole budget.
+#[test]
+fn a_walk_that_repeats_itself_stops_without_spending_the_budget() {
+    for (t, n) in [(5847, 6), (5190, 9)] {
+        let (poly, disk, start) = trial(t);
+        assert_eq!(poly.len(), n, "trial {t}");
+        let mut o = RecordingOracle::new(PolygonOracle::new(poly.clone()));
+        let opts = ProbeOptions {
+            start_angle: start,
+            ..Default::default()
+        };
+        match reconstruct(&mut o, disk, &opts) {
+            // Should a later change mend the loop, the run must answer within its bound.
+            Ok(_) => {
+                check_one(&poly, disk, start).unwrap_or_else(|e| panic!("trial {t}: {e}"));
+            }
+            Err(ProbingError::Repeating {
+                probes, rereads, ..
+            }) => {
+                assert_eq!(probes, o.count(), "trial {t}: every probe is counted");
+                assert!(rereads > 2 * n, "trial {t}: {rereads} rereads");
+                assert!(
+                    probes <= 4 * n + 20,
+                    "trial {t}: {probes} probes before it stopped"
+                );
+                // Every probe point is new: none was probed twice.
+                let mut pts: Vec<_> = o
+                    .records
+                    .iter()
+                    .map(|r| (r.point.x.to_bits(), r.point.y.to_bits()))
+                    .collect();
+                pts.sort_unstable();
+                pts.dedup();
+                assert_eq!(pts.len(), probes, "trial {t}: a point was probed twice");
+            }
+            Err(e) => panic!("trial {t}: {e}"),
+        }
+    }
+}
+
 /// Trial t of [`ten_thousand_random_polygons`].
 fn trial(t: usize) -> (Polygon, Disk, f64) {
     let mut rng = ChaCha8Rng::seed_from_u64(1);
@@ -840,7 +889,8 @@ fn a_stray_disk_through_a_known_point_is_dropped() {
 /// `cargo test --release --lib sensing::probing::tests::ten_thousand_random_polygons -- --ignored --exact --nocapture`
 /// (`PROBE_TRIALS=n` for fewer, `PROBE_ALL=1` to list every failure, `PROBE_TRIAL=i
 /// PROBE_DEBUG=1` to trace one, and `PROBE_DUMP_FROM=k` to print the ring near each probe
-/// after the k-th, `PROBE_DUMP_ALL=1` the whole ring).
+/// after the k-th, `PROBE_DUMP_ALL=1` the whole ring; `PROBE_BUDGET=m` for a budget of m
+/// probes instead of 4n + 20).
 #[test]
 #[ignore = "Algorithm 1 fails on about 0.4% of random polygons (see docs/probing.md, Status)"]
 fn ten_thousand_random_polygons() {
@@ -851,6 +901,8 @@ fn ten_thousand_random_polygons() {
     let mut rng = ChaCha8Rng::seed_from_u64(1);
     let mut fails = Vec::new();
     let mut by_family: std::collections::BTreeMap<&str, usize> = Default::default();
+    // Probes over the runs that pass: a change that keeps every outcome can still save some.
+    let mut passed_probes = 0;
     for t in 0..trials {
         let (fam, poly, disk, start) = random_case(&mut rng, t);
         if let Ok(v) = std::env::var("PROBE_TRIAL") {
@@ -859,14 +911,18 @@ fn ten_thousand_random_polygons() {
             }
             eprintln!("poly {:?}\ndisk {disk:?} start {start}", poly.vertices());
         }
-        if let Err(e) = check_one(&poly, disk, start) {
-            fails.push(format!("trial {t} {} n={}: {e}", fam.name(), poly.len()));
-            *by_family.entry(fam.name()).or_default() += 1;
+        match check_one(&poly, disk, start) {
+            Ok(r) => passed_probes += r.count(),
+            Err(e) => {
+                fails.push(format!("trial {t} {} n={}: {e}", fam.name(), poly.len()));
+                *by_family.entry(fam.name()).or_default() += 1;
+            }
         }
     }
     eprintln!(
-        "failures by family (of {} each): {by_family:?}",
-        trials / Family::ALL.len()
+        "failures by family (of {} each): {by_family:?}; {passed_probes} probes over the {} runs that passed",
+        trials / Family::ALL.len(),
+        trials - fails.len()
     );
     let shown = if std::env::var_os("PROBE_ALL").is_some() {
         fails.len()
