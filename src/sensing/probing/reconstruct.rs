@@ -910,6 +910,11 @@ struct Run<'o> {
     asked: arrayvec::ArrayVec<Point, 4>,
 }
 
+/// A point's key in [`Run::read_before`]: its coordinates' bits.
+fn bits(x: Point) -> (u64, u64) {
+    (x.x.to_bits(), x.y.to_bits())
+}
+
 /// A hasher for [`Run::read_before`]'s keys, two f64 bit patterns: a multiply-and-rotate per
 /// word, as a probe point's low bits vary freely.
 #[derive(Clone, Copy, Default)]
@@ -995,7 +1000,7 @@ impl Run<'_> {
             self.asked.remove(0);
         }
         self.asked.push(x);
-        let slot = match self.read_before.entry((x.x.to_bits(), x.y.to_bits())) {
+        let slot = match self.read_before.entry(bits(x)) {
             std::collections::hash_map::Entry::Occupied(o) => {
                 // The same point again: its reading is known (a deterministic probe reads the
                 // same), and costs no probe. The walk may ask again after the ring changed;
@@ -1056,6 +1061,14 @@ impl Run<'_> {
         self.probe_at_zero(x, nrm, after, self.tol.zero, true)
     }
 
+    /// Where [`Self::probe_at_zero`] places the probe for the point x: pushed `nudge` along the
+    /// unit `nrm` (and that unit normal).
+    fn nudged(&self, x: Point, nrm: Vector) -> (Point, Vector) {
+        let n = nrm.norm();
+        let nrm = if n > 0.0 { nrm / n } else { nrm };
+        (x + self.tol.nudge * nrm, nrm)
+    }
+
     /// [`Self::probe_at`] with a given threshold for a zero reading. A zero reading is a vertex
     /// only where x is a corner of ∂R (`corner`); elsewhere it is a known point of ∂P.
     fn probe_at_zero(
@@ -1066,9 +1079,7 @@ impl Run<'_> {
         zero: f64,
         corner: bool,
     ) -> Result<usize, ProbingError> {
-        let n = nrm.norm();
-        let nrm = if n > 0.0 { nrm / n } else { nrm };
-        let xp = x + self.tol.nudge * nrm;
+        let (xp, nrm) = self.nudged(x, nrm);
         let f = self.read(xp, nrm)?;
         let en = if f <= zero {
             let mut en = Entry::disk(x, 0.0);
@@ -2733,7 +2744,21 @@ impl Run<'_> {
                         _ => (chk.b, self.trig.u(chk.nout), false),
                     };
                     step = "case c";
-                    (x, n, k, self.tol.zero, q)
+                    // Where that end was probed before, its disk is in the ring, yet the end
+                    // did not move (it comes from k's tangent with j alone) and k's corner
+                    // stayed a gap (trials 3849 and 5847). Probing it again would read the
+                    // same, round after round (`Repeating`). Probe ∂S(k) halfway between j
+                    // and k instead, as where the corner is a known point, standing off the
+                    // line.
+                    if self.read_before.contains_key(&bits(self.nudged(x, n).0)) {
+                        let half = 0.5 * (self.e[k].c - self.e[j].c).norm();
+                        let (y, m) = chk.at(-0.5 * (chk.a - self.e[j].c).norm());
+                        off = Some((OFF_LINE * half).max(self.tol.nudge));
+                        step = "case c known, halfway";
+                        (y, self.trig.u(m), j, self.tol.zero, false)
+                    } else {
+                        (x, n, k, self.tol.zero, q)
+                    }
                 }
                 Corner::Meet {
                     x,

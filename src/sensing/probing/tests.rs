@@ -662,15 +662,14 @@ fn check_trials(cases: &[(usize, usize)]) {
     }
 }
 
-/// Trials 5847 (short edges, n = 6) and 5190 (short edges, n = 9) walk round a loop of points
-/// they have already probed: the same two probe points, one after the other, while the ring
-/// only gains copies of their disks. A point probed before is not probed again (its reading is
-/// known), so the loop costs no probes, and the run stops as repeating itself after
-/// `REREADS` rereads in a row, with the default budget of 100 000 probes untouched. Were each
-/// turn probed again, the run would spend the whole budget.
+/// Trials 5190 (short edges, n = 9) and 4948 (near-flat, n = 13) walk round a loop of points
+/// they have already probed, while the ring only gains copies of their disks. A point probed
+/// before is not probed again (its reading is known), so the loop costs no probes, and the run
+/// stops as repeating itself after `REREADS` rereads in a row, with the default budget of
+/// 100 000 probes untouched. Were each turn probed again, the run would spend the whole budget.
 #[test]
 fn a_walk_that_repeats_itself_stops_without_spending_the_budget() {
-    for (t, n) in [(5847, 6), (5190, 9)] {
+    for (t, n) in [(5190, 9), (4948, 13)] {
         let (poly, disk, start) = trial(t);
         assert_eq!(poly.len(), n, "trial {t}");
         let mut o = RecordingOracle::new(PolygonOracle::new(poly.clone()));
@@ -705,6 +704,17 @@ fn a_walk_that_repeats_itself_stops_without_spending_the_budget() {
             Err(e) => panic!("trial {t}: {e}"),
         }
     }
+}
+
+/// Trials 1456 (near-flat, n = 26), 3849 (short edges, n = 77) and 5883 (short edges,
+/// n = 12) reached case c of the walk at the far end of ζ(k) ∩ ∂R that they had probed one
+/// step before: the disk read there was in the ring, but the end stayed where it was, and the
+/// walk asked for it again and again until it stopped as repeating itself. A case c whose
+/// point was probed before now probes halfway between j and k; all three answer within their
+/// bounds.
+#[test]
+fn a_case_c_end_probed_before_is_probed_halfway_instead() {
+    check_trials(&[(1456, 26), (3849, 77), (5883, 12)]);
 }
 
 /// Trial t of [`ten_thousand_random_polygons`].
