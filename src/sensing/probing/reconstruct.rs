@@ -994,7 +994,9 @@ impl Run<'_> {
         self.len -= 1;
     }
 
-    /// Probes x pushed `nudge` along `nrm` and returns the reading (0 within `zero`).
+    /// Probes x pushed `nudge` along `nrm` and returns the reading (0 within `zero`). A point
+    /// probed before is read from `read_before` and costs no probe; more than `REREADS` such
+    /// reads in a row stop the run (`ProbingError::Repeating`).
     fn read(&mut self, x: Point, nrm: Vector) -> Result<f64, ProbingError> {
         if self.asked.is_full() {
             self.asked.remove(0);
@@ -2746,7 +2748,7 @@ impl Run<'_> {
                     step = "case c";
                     // Where that end was probed before, its disk is in the ring, yet the end
                     // did not move (it comes from k's tangent with j alone) and k's corner
-                    // stayed a gap (trials 3849 and 5847). Probing it again would read the
+                    // stayed a gap (trials 1456, 3849 and 5883). Probing it again would read the
                     // same, round after round (`Repeating`). Probe ∂S(k) halfway between j
                     // and k instead, as where the corner is a known point, standing off the
                     // line.
