@@ -2753,11 +2753,10 @@ impl Run<'_> {
                     // and k instead, as where the corner is a known point, standing off the
                     // line.
                     if self.read_before.contains_key(&bits(self.nudged(x, n).0)) {
-                        let half = 0.5 * (self.e[k].c - self.e[j].c).norm();
-                        let (y, m) = chk.at(-0.5 * (chk.a - self.e[j].c).norm());
-                        off = Some((OFF_LINE * half).max(self.tol.nudge));
+                        let (y, u, stand) = self.halfway_probe(j, k)?;
+                        off = Some(stand);
                         step = "case c known, halfway";
-                        (y, self.trig.u(m), j, self.tol.zero, false)
+                        (y, u, j, self.tol.zero, false)
                     } else {
                         (x, n, k, self.tol.zero, q)
                     }
@@ -2806,20 +2805,10 @@ impl Run<'_> {
                         self.probe_off_line(y, u, off, k)?;
                         continue;
                     }
-                    let half = 0.5 * (self.e[k].c - self.e[j].c).norm();
-                    let (x, n) = match (
-                        self.e[k].is_point() && self.e[k].lines.is_none(),
-                        self.e[j].lines,
-                    ) {
-                        (true, Some((_, hi))) => (self.e[j].c + half * self.trig.w(hi), hi),
-                        _ => {
-                            let ch = self.chain(k)?;
-                            ch.at(-0.5 * (ch.a - self.e[j].c).norm())
-                        }
-                    };
-                    off = Some((OFF_LINE * half).max(self.tol.nudge));
+                    let (x, u, stand) = self.halfway_probe(j, k)?;
+                    off = Some(stand);
                     step = "halfway";
-                    (x, self.trig.u(n), j, self.tol.zero, false)
+                    (x, u, j, self.tol.zero, false)
                 }
                 Corner::Meet {
                     on_i: Piece::In | Piece::Out,
@@ -3031,6 +3020,25 @@ impl Run<'_> {
             eprintln!("corner {along:e} from vertex #{j}, within the gap {gap:e}: halfway to #{k}");
         }
         Ok(crowds)
+    }
+
+    /// The walk's probe of ∂S(k) halfway between j and k: the point on k's arriving line half
+    /// as far from its start as j is (for a point k with no supporting line, whose arriving
+    /// line is the chord from j and may cross P, on j's leaving line instead, if j has one),
+    /// the line's outward unit normal, and how far to stand off it (`probe_off_line`).
+    fn halfway_probe(&self, j: usize, k: usize) -> Result<(Point, Vector, f64), ProbingError> {
+        let half = 0.5 * (self.e[k].c - self.e[j].c).norm();
+        let (x, n) = match (
+            self.e[k].is_point() && self.e[k].lines.is_none(),
+            self.e[j].lines,
+        ) {
+            (true, Some((_, hi))) => (self.e[j].c + half * self.trig.w(hi), hi),
+            _ => {
+                let ch = self.chain(k)?;
+                ch.at(-0.5 * (ch.a - self.e[j].c).norm())
+            }
+        };
+        Ok((x, self.trig.u(n), (OFF_LINE * half).max(self.tol.nudge)))
     }
 
     /// The known-point case's probe where j is a vertex and k a measured point just past it

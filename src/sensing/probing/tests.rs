@@ -912,7 +912,7 @@ fn ten_thousand_random_polygons() {
     let mut fails = Vec::new();
     let mut by_family: std::collections::BTreeMap<&str, usize> = Default::default();
     // Probes over the runs that pass: a change that keeps every outcome can still save some.
-    let mut passed_probes = 0;
+    let (mut passed, mut passed_probes) = (0, 0);
     for t in 0..trials {
         let (fam, poly, disk, start) = random_case(&mut rng, t);
         if let Ok(v) = std::env::var("PROBE_TRIAL") {
@@ -922,7 +922,10 @@ fn ten_thousand_random_polygons() {
             eprintln!("poly {:?}\ndisk {disk:?} start {start}", poly.vertices());
         }
         match check_one(&poly, disk, start) {
-            Ok(r) => passed_probes += r.count(),
+            Ok(r) => {
+                passed += 1;
+                passed_probes += r.count();
+            }
             Err(e) => {
                 fails.push(format!("trial {t} {} n={}: {e}", fam.name(), poly.len()));
                 *by_family.entry(fam.name()).or_default() += 1;
@@ -930,9 +933,8 @@ fn ten_thousand_random_polygons() {
         }
     }
     eprintln!(
-        "failures by family (of {} each): {by_family:?}; {passed_probes} probes over the {} runs that passed",
+        "failures by family (of {} each): {by_family:?}; {passed_probes} probes over the {passed} runs that passed",
         trials / Family::ALL.len(),
-        trials - fails.len()
     );
     let shown = if std::env::var_os("PROBE_ALL").is_some() {
         fails.len()
