@@ -31,6 +31,7 @@
 //! chain(i) leaves D first, the arc of ∂D between the two chains (a *gap*, whose exit is in Q).
 
 use super::audit;
+use super::kit::circle_chord;
 use super::refit;
 use super::{Disk, ProbeOptions, ProbeOracle, ProbeRecord, ProbingError, Strategy, Tolerances};
 use crate::geometry::{cross, Containment, ConvexPolygon, Point, Vector};
@@ -783,17 +784,17 @@ pub(super) fn line_circle(o: Point, d: Vector, c: Point, r: f64) -> Option<[f64;
     Some([-b - sq, -b + sq])
 }
 
-/// The intersection points of two circles (none, or two, possibly equal).
+/// The intersection points of two circles (none, or two, possibly equal), computed from the
+/// smaller circle ([`circle_chord`]).
 fn circle_circle(c0: Point, r0: f64, c1: Point, r1: f64) -> arrayvec::ArrayVec<Point, 2> {
-    let d = c1 - c0;
-    let l = d.norm();
-    if l == 0.0 || l > r0 + r1 || l < (r0 - r1).abs() {
+    let l = (c1 - c0).norm();
+    if l > r0 + r1 || l < (r0 - r1).abs() {
         return arrayvec::ArrayVec::new();
     }
-    let a = (r0 * r0 - r1 * r1 + l * l) / (2.0 * l);
-    let h = (r0 * r0 - a * a).max(0.0).sqrt();
-    let m = c0 + d * (a / l);
-    let perp = Vector::new(-d.y, d.x) / l;
+    let Some((m, perp, h2)) = circle_chord(c0, r0, c1, r1) else {
+        return arrayvec::ArrayVec::new();
+    };
+    let h = h2.max(0.0).sqrt();
     [m - perp * h, m + perp * h].into()
 }
 
@@ -1858,6 +1859,9 @@ impl Run<'_> {
                 let (pc, dc, dr) = (self.e[p].c, self.e[d].c, self.e[d].r);
                 let delta = (pc - dc).norm() - dr;
                 if delta < -INSIDE_SLACK * tol.zero {
+                    if self.debug {
+                        eprintln!("point #{p} at ({:.12}, {:.12}) inside disk #{d} at ({:.12}, {:.12}) r {dr:e}", pc.x, pc.y, dc.x, dc.y);
+                    }
                     return Err(self.bad(format!(
                         "a known point of the polygon is {:e} inside a probe disk",
                         -delta
