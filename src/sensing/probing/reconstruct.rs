@@ -1859,8 +1859,22 @@ impl Run<'_> {
                 let (pc, dc, dr) = (self.e[p].c, self.e[d].c, self.e[d].r);
                 let delta = (pc - dc).norm() - dr;
                 if delta < -INSIDE_SLACK * tol.zero {
+                    if let Some(y) = self.tangent_point_past_end(p, d) {
+                        if self.debug {
+                            eprintln!(
+                                "tangent point #{p} {:e} inside disk #{d}: moved {:e} to the crossing",
+                                -delta,
+                                (y - pc).norm()
+                            );
+                        }
+                        self.e[p].c = y;
+                        return Ok(Some([p, self.prev(p), self.next(p)].into()));
+                    }
                     if self.debug {
-                        eprintln!("point #{p} at ({:.12}, {:.12}) inside disk #{d} at ({:.12}, {:.12}) r {dr:e}", pc.x, pc.y, dc.x, dc.y);
+                        eprintln!(
+                            "point #{p} at ({:.12}, {:.12}) inside disk #{d} at ({:.12}, {:.12}) r {dr:e}",
+                            pc.x, pc.y, dc.x, dc.y
+                        );
                     }
                     return Err(self.bad(format!(
                         "a known point of the polygon is {:e} inside a probe disk",
@@ -2051,6 +2065,26 @@ impl Run<'_> {
             );
         }
         Ok(Some([i, p, n].into()))
+    }
+
+    /// Where the tangent point p should be if it lies inside disk d: a disk that touches P at
+    /// the vertex ending a confirmed edge is within the tangency tolerance τ of the edge's line,
+    /// but its point of tangency with the line lies up to √(2τr) past the vertex, where the
+    /// next disk may hold it ([`Self::misplaced_tangent_point`] is the same with a measured
+    /// point). The disk's contact is on its circle outside d: the crossing of the two circles
+    /// nearest p, if it is within twice that reach. `None` for a measured point, or one not on
+    /// the circle of the disk it came from.
+    fn tangent_point_past_end(&self, p: usize, d: usize) -> Option<Point> {
+        let en = &self.e[p];
+        let (sc, sr) = en.src?;
+        if en.zero > 0 || sr <= self.tol.zero || ((en.c - sc).norm() - sr).abs() > self.tol.zero {
+            return None;
+        }
+        let reach = 2.0 * (2.0 * sr * self.tol.tangent).sqrt();
+        circle_circle(sc, sr, self.e[d].c, self.e[d].r)
+            .into_iter()
+            .filter(|y| (y - en.c).norm() <= reach)
+            .min_by(|a, b| (a - en.c).norm().total_cmp(&(b - en.c).norm()))
     }
 
     /// Whether one of the points j and k = next(j) is a tangent point placed past the other, a

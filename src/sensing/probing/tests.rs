@@ -862,6 +862,20 @@ fn a_known_point_a_rounding_inside_a_disk_is_on_its_circle() {
     check_one(&poly, disk, start).unwrap();
 }
 
+/// Trials 8310 (acute-1, n = 4) and 9417 (acute-1, n = 28): a disk touching P at the acute
+/// vertex ending a confirmed edge was within the tangency tolerance of the edge's line, and its
+/// point of tangency, taken as a point of ∂P, lay 8.5e-8 (3.1e-9) past the vertex, inside the
+/// next disk, a contradiction that ended the run. The point moves to where the two circles
+/// cross (`Run::tangent_point_past_end`), the vertex, and both runs answer within their bounds.
+#[test]
+fn a_tangent_point_past_the_vertex_moves_back_to_it() {
+    for (i, n) in [(8310, 4), (9417, 28)] {
+        let (poly, disk, start) = trial(i);
+        assert_eq!(poly.len(), n);
+        check_one(&poly, disk, start).unwrap_or_else(|e| panic!("trial {i}: {e}"));
+    }
+}
+
 /// Trial 6901 (near-flat, n = 5): a disk of radius 5e-7 gave a point just past v0 a tangent
 /// 7.5e-3 rad off edge 0, within its error of 1.1e-2; the point read 0 at a corner of ∂R and
 /// was marked a vertex, and its rough line, a chord across the near-flat v1, led the walk
