@@ -773,10 +773,15 @@ impl Chain {
 
 /// The parameters t of the points o + t·d (d a unit vector) on the circle (c, r), the smaller
 /// first; none if the line misses the circle.
+///
+/// The half-chord² is (r − h)(r + h), h the centre's distance from the line. The textbook
+/// b² − (|o − c|² − r²) holds an error of about |o − c|²·1e-16, which for a line from 1 away
+/// and a circle of radius 1e-8 is more than r² itself: real crossings were missed.
 pub(super) fn line_circle(o: Point, d: Vector, c: Point, r: f64) -> Option<[f64; 2]> {
     let m = o - c;
     let b = m.dot(&d);
-    let disc = b * b - (m.norm_squared() - r * r);
+    let h = cross(&m, &d).abs();
+    let disc = (r - h) * (r + h);
     if disc < 0.0 {
         return None;
     }
