@@ -1891,6 +1891,9 @@ impl Run<'_> {
                 // says as much: the disk is condensed into it. Left beside it, the walk probed
                 // the disk's feasible arc again and read p once more (trial 8134).
                 if delta > tol.zero && (delta > dr || self.tangent_error(dr) <= POINT_LINE_TURN) {
+                    if self.rough_line_beyond(p, d) {
+                        return Ok(Some([p, self.prev(p), self.next(p)].into()));
+                    }
                     return Ok(None);
                 }
                 let nu = ang(dc - pc);
@@ -2070,6 +2073,63 @@ impl Run<'_> {
             );
         }
         Ok(Some([i, p, n].into()))
+    }
+
+    /// Whether the rough supporting line of the vertex p that faces its neighbour d (its
+    /// leaving line if d is next, its arriving line if d is prev; a tiny disk's tangent, known
+    /// only to `rough`) turned to the common tangent of p and d. It does where d lies wholly
+    /// beyond the line: d touches P, so the line cuts into P and supports nothing, and the
+    /// chain from p along it passes between d and P and misses d (trial 5190, short edges: a
+    /// tangent 3.8e-3 rad off a 1e-4 edge passed 2e-7 inside the disk read halfway along it,
+    /// and the walk went round ∂D again, rereading what it had read). A confirmed line, or a
+    /// tangent farther than `rough` from the line, stays.
+    fn rough_line_beyond(&mut self, p: usize, d: usize) -> bool {
+        let en = &self.e[p];
+        let Some((lo, hi)) = en.lines else {
+            return false;
+        };
+        if en.rough <= 0.0 || turn(lo, hi) <= SAME_NORMAL {
+            return false;
+        }
+        let leaving = self.next(p) == d;
+        let confirmed = if leaving {
+            en.joined.is_some()
+        } else {
+            self.e[d].joined.is_some()
+        };
+        if confirmed || (!leaving && self.prev(p) != d) {
+            return false;
+        }
+        let line = if leaving { hi } else { lo };
+        let beyond = self.trig.u(line).dot(&(self.e[d].c - en.c)) - self.e[d].r;
+        if beyond <= self.tol.tangent {
+            return false;
+        }
+        let tangent = if leaving {
+            self.tnorm(p, d)
+        } else {
+            self.tnorm(d, p)
+        };
+        let Ok((nu, _)) = tangent else {
+            return false;
+        };
+        let rough = self.e[p].rough;
+        // The cone stays a cone: the new line still turns the same way from the other.
+        let keeps = if leaving {
+            turn(lo, nu) > SAME_NORMAL
+        } else {
+            turn(nu, hi) > SAME_NORMAL
+        };
+        if turn(line, nu).abs() > rough || !keeps {
+            return false;
+        }
+        if self.debug {
+            eprintln!(
+                "rough line {line} of #{p} turns to {nu}, the tangent to #{d} ({beyond:e} beyond)"
+            );
+        }
+        self.e[p].lines = Some(if leaving { (lo, nu) } else { (nu, hi) });
+        true
     }
 
     /// Where the tangent point p should be if it lies inside disk d: a disk that touches P at

@@ -929,6 +929,22 @@ fn a_tangent_point_past_the_vertex_moves_back_to_it() {
     }
 }
 
+/// Trial 5190 (short edges, n = 9): the vertex v0 before a 1e-4 edge had for its leaving line
+/// the tangent of a disk of radius 5.9e-8, 3.8e-3 rad off the edge (within its error of 0.03).
+/// The disk read halfway along the edge lay wholly beyond that line, so the chain from v0
+/// passed between it and P, left D, and the walk went round ∂D again rereading what it had
+/// read until it stopped as `Repeating`. The rough line now turns to the tangent from v0 to
+/// the disk beyond it (`Run::rough_line_beyond`), and the run answers within its bound, as
+/// does trial 9850 (acute-2, n = 79), which had ended with the audit's repair not fitting.
+#[test]
+fn a_rough_line_with_a_disk_beyond_it_turns_to_their_tangent() {
+    for (i, n) in [(5190, 9), (9850, 79)] {
+        let (poly, disk, start) = trial(i);
+        assert_eq!(poly.len(), n);
+        check_one(&poly, disk, start).unwrap_or_else(|e| panic!("trial {i}: {e}"));
+    }
+}
+
 /// Trial 6901 (near-flat, n = 5): a disk of radius 5e-7 gave a point just past v0 a tangent
 /// 7.5e-3 rad off edge 0, within its error of 1.1e-2; the point read 0 at a corner of ∂R and
 /// was marked a vertex, and its rough line, a chord across the near-flat v1, led the walk
