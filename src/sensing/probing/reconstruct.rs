@@ -2075,29 +2075,39 @@ impl Run<'_> {
         Ok(Some([i, p, n].into()))
     }
 
-    /// Whether the rough supporting line of the vertex p that faces its neighbour d (its
-    /// leaving line if d is next, its arriving line if d is prev; a tiny disk's tangent, known
-    /// only to `rough`) turned to the common tangent of p and d. It does where d lies wholly
-    /// beyond the line: d touches P, so the line cuts into P and supports nothing, and the
-    /// chain from p along it passes between d and P and misses d (trial 5190, short edges: a
-    /// tangent 3.8e-3 rad off a 1e-4 edge passed 2e-7 inside the disk read halfway along it,
-    /// and the walk went round ∂D again, rereading what it had read). A confirmed line, or a
-    /// tangent farther than `rough` from the line, stays.
+    /// Whether the rough supporting line of the known point p that faces its neighbour d
+    /// turned to the common tangent of p and d. The line faces d if it is p's leaving line and
+    /// d is next, or its arriving line and d is prev; a point with one line (not a vertex) has
+    /// it both ways, and then both turn. Rough lines are tiny disks' tangents, known only to
+    /// `rough`. The line turns where d lies wholly beyond it: d touches P, so the line cuts
+    /// into P and supports nothing, and the chain from p along it passes between d and P and
+    /// misses d (trial 5190, short edges: a tangent 3.8e-3 rad off a 1e-4 edge passed 2e-7
+    /// inside the disk read halfway along it, and the walk went round ∂D again, rereading
+    /// what it had read). A confirmed line stays, as does a point's single line where either
+    /// of its links is confirmed, and a line farther than `rough` from the tangent.
     fn rough_line_beyond(&mut self, p: usize, d: usize) -> bool {
         let en = &self.e[p];
         let Some((lo, hi)) = en.lines else {
             return false;
         };
-        if en.rough <= 0.0 || turn(lo, hi) <= SAME_NORMAL {
+        if en.rough <= 0.0 {
             return false;
         }
+        let single = turn(lo, hi).abs() <= SAME_NORMAL;
         let leaving = self.next(p) == d;
         let confirmed = if leaving {
             en.joined.is_some()
         } else {
             self.e[d].joined.is_some()
         };
-        if confirmed || (!leaving && self.prev(p) != d) {
+        // A point's single line is both its arriving and its leaving line.
+        let other_confirmed = single
+            && if leaving {
+                self.e[self.prev(p)].joined.is_some()
+            } else {
+                en.joined.is_some()
+            };
+        if confirmed || other_confirmed || (!leaving && self.prev(p) != d) {
             return false;
         }
         let line = if leaving { hi } else { lo };
@@ -2115,11 +2125,12 @@ impl Run<'_> {
         };
         let rough = self.e[p].rough;
         // The cone stays a cone: the new line still turns the same way from the other.
-        let keeps = if leaving {
-            turn(lo, nu) > SAME_NORMAL
-        } else {
-            turn(nu, hi) > SAME_NORMAL
-        };
+        let keeps = single
+            || if leaving {
+                turn(lo, nu) > SAME_NORMAL
+            } else {
+                turn(nu, hi) > SAME_NORMAL
+            };
         if turn(line, nu).abs() > rough || !keeps {
             return false;
         }
@@ -2128,7 +2139,13 @@ impl Run<'_> {
                 "rough line {line} of #{p} turns to {nu}, the tangent to #{d} ({beyond:e} beyond)"
             );
         }
-        self.e[p].lines = Some(if leaving { (lo, nu) } else { (nu, hi) });
+        self.e[p].lines = Some(if single {
+            (nu, nu)
+        } else if leaving {
+            (lo, nu)
+        } else {
+            (nu, hi)
+        });
         true
     }
 

@@ -945,6 +945,19 @@ fn a_rough_line_with_a_disk_beyond_it_turns_to_their_tangent() {
     }
 }
 
+/// The same for a point with one rough line, both its arriving and its leaving line: where the
+/// next disk lies wholly beyond it, both turn to the tangent (`Run::rough_line_beyond`).
+/// Trials 2949 (short edges, n = 9) and 9898 (near-flat, n = 12) went over their bounds (40
+/// probes against 33.5, 58 against 46); they answer in 32 and 46.
+#[test]
+fn a_single_rough_line_with_a_disk_beyond_it_turns_both_ways() {
+    for (i, n) in [(2949, 9), (9898, 12)] {
+        let (poly, disk, start) = trial(i);
+        assert_eq!(poly.len(), n);
+        check_one(&poly, disk, start).unwrap_or_else(|e| panic!("trial {i}: {e}"));
+    }
+}
+
 /// Trial 6901 (near-flat, n = 5): a disk of radius 5e-7 gave a point just past v0 a tangent
 /// 7.5e-3 rad off edge 0, within its error of 1.1e-2; the point read 0 at a corner of ∂R and
 /// was marked a vertex, and its rough line, a chord across the near-flat v1, led the walk
