@@ -2791,10 +2791,11 @@ impl Run<'_> {
                     x,
                     on_i,
                     on_k: Piece::Arc(_),
+                    ni,
                     ..
                 } if matches!(on_i, Piece::In | Piece::Out)
                     && self.e[j].is_point()
-                    && self.virtual_vertex_at(k, x) =>
+                    && self.virtual_vertex_at(k, x, ni) =>
                 {
                     // A line and two p-disks, or two lines and a p-disk, through x: a vertex
                     // (§II.F), placed without a probe. With two p-disks it is placed where
@@ -3063,11 +3064,15 @@ impl Run<'_> {
         Ok(true)
     }
 
-    /// Whether x, on the arc of disk k, is also on the circle of next(k) or on the arriving
-    /// line of a point next(k), to within `zero` (as in [`Run::pinch`]): `point` is far wider
-    /// than the disks probed next to a vertex, whose radii come down to the `point` scale
-    /// there, and took a small disk that touches the edge beside the vertex for one through it.
-    fn virtual_vertex_at(&self, k: usize, x: Point) -> bool {
+    /// Whether x, on the arc of disk k where the line of normal `ni` enters it, is also on the
+    /// circle of next(k) or on the arriving line of a point next(k), to within `zero` (as in
+    /// [`Run::pinch`]): `point` is far wider than the disks probed next to a vertex, whose
+    /// radii come down to the `point` scale there, and took a small disk that touches the edge
+    /// beside the vertex for one through it. The arriving line must be another line than
+    /// `ni`'s: one line twice is no vertex (trial 9330, short edges: two zero readings 5.6e-7
+    /// apart on a 1e-4 edge, linked out of order about a far disk, put a vertex 0.8 out along
+    /// the edge's line, where that disk crossed it).
+    fn virtual_vertex_at(&self, k: usize, x: Point, ni: f64) -> bool {
         let k2 = self.next(k);
         let en = &self.e[k2];
         if en.r > 0.0 {
@@ -3075,6 +3080,7 @@ impl Run<'_> {
         } else if let Some((lo, _)) = en.lines {
             (self.trig.u(lo).dot(&(x - en.c))).abs() <= self.tol.zero
                 && (x - en.c).norm() > self.tol.point
+                && turn(ni, lo).abs() > SAME_NORMAL
         } else {
             false
         }

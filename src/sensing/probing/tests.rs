@@ -958,6 +958,23 @@ fn a_single_rough_line_with_a_disk_beyond_it_turns_both_ways() {
     }
 }
 
+/// Trial 9330 (short edges, n = 4): two zero readings 5.6e-7 apart on a 1e-4 edge were linked
+/// either side of a far disk, and the walk took the edge's line leaving the first and the same
+/// line arriving at the second for two lines through the point where the far disk crossed it,
+/// 0.8 out along the edge's line: a vertex there (`Run::virtual_vertex_at`), and the answer
+/// missed the first reading by 5e-3. One line twice is no vertex: the run answers, right, in 24
+/// probes (over its bound of 18). Trial 27968 of the 30 000 (acute-3, n = 87), which ended with
+/// a known point 0.24 inside a disk, answers within its bound.
+#[test]
+fn one_line_taken_twice_places_no_vertex() {
+    let (poly, disk, start) = trial(9330);
+    assert_eq!(poly.len(), 4);
+    check_answer(&poly, disk, start).unwrap();
+    let (poly, disk, start) = trial(27968);
+    assert_eq!(poly.len(), 87);
+    check_one(&poly, disk, start).unwrap();
+}
+
 /// Trial 6901 (near-flat, n = 5): a disk of radius 5e-7 gave a point just past v0 a tangent
 /// 7.5e-3 rad off edge 0, within its error of 1.1e-2; the point read 0 at a corner of ∂R and
 /// was marked a vertex, and its rough line, a chord across the near-flat v1, led the walk
