@@ -1007,7 +1007,7 @@ fn a_stray_disk_through_a_known_point_is_dropped() {
 /// ones): every run matches the true polygon to 1e-7 of its size, stays within 3.5n + k + 2
 /// probes and never probes inside. Prints the failures by family and kind.
 ///
-/// Known failing (docs/probing.md, "Status"): about one run in 350 fails, most of them in the
+/// Known failing (docs/probing.md, "Status"): about one run in 400 fails, most of them in the
 /// near-flat and short-edges families. Run with
 /// `cargo test --release --lib sensing::probing::tests::ten_thousand_random_polygons -- --ignored --exact --nocapture`
 /// (`PROBE_TRIALS=n` for fewer, `PROBE_ALL=1` to list every failure, `PROBE_TRIAL=i
@@ -1015,7 +1015,7 @@ fn a_stray_disk_through_a_known_point_is_dropped() {
 /// after the k-th, `PROBE_DUMP_ALL=1` the whole ring; `PROBE_BUDGET=m` for a budget of m
 /// probes instead of 4n + 20).
 #[test]
-#[ignore = "Algorithm 1 fails on about 0.3% of random polygons (see docs/probing.md, Status)"]
+#[ignore = "Algorithm 1 fails on about 0.25% of random polygons (see docs/probing.md, Status)"]
 fn ten_thousand_random_polygons() {
     let trials: usize = std::env::var("PROBE_TRIALS")
         .ok()
