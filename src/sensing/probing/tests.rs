@@ -714,14 +714,16 @@ fn check_trials(cases: &[(usize, usize)]) {
     }
 }
 
-/// Trials 5190 (short edges, n = 9) and 4948 (near-flat, n = 13) walk round a loop of points
+/// Trials 2428 (near-flat, n = 11) and 3184 (near-flat, n = 16) walk round a loop of points
 /// they have already probed, while the ring only gains copies of their disks. A point probed
 /// before is not probed again (its reading is known), so the loop costs no probes, and the run
 /// stops as repeating itself after `REREADS` rereads in a row, with the default budget of
 /// 100 000 probes untouched. Were each turn probed again, the run would spend the whole budget.
+/// (Trials 5190 and 4948, here first, now answer: the rough-line rule and `line_circle`.)
 #[test]
 fn a_walk_that_repeats_itself_stops_without_spending_the_budget() {
-    for (t, n) in [(5190, 9), (4948, 13)] {
+    let mut repeating = 0;
+    for (t, n) in [(2428, 11), (3184, 16)] {
         let (poly, disk, start) = trial(t);
         assert_eq!(poly.len(), n, "trial {t}");
         let mut o = RecordingOracle::new(PolygonOracle::new(poly.clone()));
@@ -737,6 +739,7 @@ fn a_walk_that_repeats_itself_stops_without_spending_the_budget() {
             Err(ProbingError::Repeating {
                 probes, rereads, ..
             }) => {
+                repeating += 1;
                 assert_eq!(probes, o.count(), "trial {t}: every probe is counted");
                 assert!(rereads > 2 * n, "trial {t}: {rereads} rereads");
                 assert!(
@@ -756,6 +759,8 @@ fn a_walk_that_repeats_itself_stops_without_spending_the_budget() {
             Err(e) => panic!("trial {t}: {e}"),
         }
     }
+    // Once both answer, the test needs other repeating runs (`PROBE_ALL=1` on the 10 000).
+    assert!(repeating > 0, "no trial repeats itself any more");
 }
 
 /// Trials 1456 (near-flat, n = 26), 3849 (short edges, n = 77) and 5883 (short edges,
@@ -922,11 +927,7 @@ fn a_known_point_a_rounding_inside_a_disk_is_on_its_circle() {
 /// cross (`Run::tangent_point_past_end`), the vertex, and both runs answer within their bounds.
 #[test]
 fn a_tangent_point_past_the_vertex_moves_back_to_it() {
-    for (i, n) in [(8310, 4), (9417, 28)] {
-        let (poly, disk, start) = trial(i);
-        assert_eq!(poly.len(), n);
-        check_one(&poly, disk, start).unwrap_or_else(|e| panic!("trial {i}: {e}"));
-    }
+    check_trials(&[(8310, 4), (9417, 28)]);
 }
 
 /// Trial 5190 (short edges, n = 9): the vertex v0 before a 1e-4 edge had for its leaving line
@@ -938,11 +939,7 @@ fn a_tangent_point_past_the_vertex_moves_back_to_it() {
 /// does trial 9850 (acute-2, n = 79), which had ended with the audit's repair not fitting.
 #[test]
 fn a_rough_line_with_a_disk_beyond_it_turns_to_their_tangent() {
-    for (i, n) in [(5190, 9), (9850, 79)] {
-        let (poly, disk, start) = trial(i);
-        assert_eq!(poly.len(), n);
-        check_one(&poly, disk, start).unwrap_or_else(|e| panic!("trial {i}: {e}"));
-    }
+    check_trials(&[(5190, 9), (9850, 79)]);
 }
 
 /// The same for a point with one rough line, both its arriving and its leaving line: where the
@@ -951,11 +948,7 @@ fn a_rough_line_with_a_disk_beyond_it_turns_to_their_tangent() {
 /// probes against 33.5, 58 against 46); they answer in 32 and 46.
 #[test]
 fn a_single_rough_line_with_a_disk_beyond_it_turns_both_ways() {
-    for (i, n) in [(2949, 9), (9898, 12)] {
-        let (poly, disk, start) = trial(i);
-        assert_eq!(poly.len(), n);
-        check_one(&poly, disk, start).unwrap_or_else(|e| panic!("trial {i}: {e}"));
-    }
+    check_trials(&[(2949, 9), (9898, 12)]);
 }
 
 /// Trial 9330 (short edges, n = 4): two zero readings 5.6e-7 apart on a 1e-4 edge were linked
@@ -970,9 +963,7 @@ fn one_line_taken_twice_places_no_vertex() {
     let (poly, disk, start) = trial(9330);
     assert_eq!(poly.len(), 4);
     check_answer(&poly, disk, start).unwrap();
-    let (poly, disk, start) = trial(27968);
-    assert_eq!(poly.len(), 87);
-    check_one(&poly, disk, start).unwrap();
+    check_trials(&[(27968, 87)]);
 }
 
 /// Trial 6901 (near-flat, n = 5): a disk of radius 5e-7 gave a point just past v0 a tangent
