@@ -140,6 +140,7 @@ fn undecided(e: &ProbingError) -> bool {
             | ProbingError::ProbeInside { .. }
             | ProbingError::BudgetExceeded { .. }
             | ProbingError::Repeating { .. }
+            | ProbingError::NoProgress { .. }
             | ProbingError::NotIdentified { .. }
     )
 }

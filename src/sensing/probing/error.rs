@@ -7,7 +7,8 @@ use crate::geometry::Point;
 /// With exact arithmetic and exact readings none but the input errors (`BadDisk`, `BadOption`,
 /// `BadReading`, `NotInsideDisk`, `BadKnownSet`) would occur for a convex polygon strictly
 /// inside the known disk. In floating point a few near-degenerate polygons still end in
-/// `Inconsistent`, `ProbeInside`, `Repeating` or `BudgetExceeded` (docs/probing.md, Status);
+/// `Inconsistent`, `ProbeInside`, `Repeating`, `NoProgress` or `BudgetExceeded` (docs/probing.md,
+/// Status);
 /// with noisy readings ([`super::NoisyOracle`]) these are the documented ways the algorithms
 /// report that the readings cannot be reconciled.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
@@ -78,6 +79,16 @@ pub enum ProbingError {
         rereads: usize,
         /// The last point asked for.
         point: Point,
+    },
+    /// The walk confirmed no edge over more probes than any run that answers needs between
+    /// two confirmations: it creeps, probing new points that settle nothing, and would spend
+    /// the whole budget. Reported without spending it.
+    #[error("the walk confirmed no edge in its last {since} probes (after {probes}): it creeps without closing in")]
+    NoProgress {
+        /// Probes used.
+        probes: usize,
+        /// Probes since the last edge was confirmed.
+        since: usize,
     },
     /// The known set Γ is empty or holds an unusable polygon; the message names it.
     #[error("known set: {0}")]

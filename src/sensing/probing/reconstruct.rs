@@ -269,6 +269,7 @@ pub fn reconstruct_traced(
         ),
         rereads: 0,
         asked: arrayvec::ArrayVec::new(),
+        last_confirmed: 0,
     };
     let outcome = run.go(opts.start_angle).and_then(|v| {
         if opts.verify {
@@ -417,6 +418,11 @@ const CROWD_ZERO: f64 = 10.0;
 /// How many readings in a row the walk may take from points it has already probed before the
 /// run stops as repeating itself.
 const REREADS: usize = 64;
+/// How many probes the walk may take without confirming an edge before the run stops as
+/// creeping (`ProbingError::NoProgress`). Of the 29 966 answers over the 30 000 polygons of
+/// `ten_thousand_random_polygons` (every family, n up to 120), none took more than 32 probes
+/// between two confirmations, Phase 1's first included.
+const NO_PROGRESS: usize = 200;
 /// ... and at least this many tangency tolerances apart.
 const SEPARATE: f64 = 1000.0;
 /// A disk between members, smaller than its distance to them, forces its contact onto the
@@ -914,6 +920,8 @@ struct Run<'o> {
     rereads: usize,
     /// The last few points asked for, probed or reread, latest last (Phase 1 skips them).
     asked: arrayvec::ArrayVec<Point, 4>,
+    /// How many probes had been taken when a line was last confirmed (`NO_PROGRESS`).
+    last_confirmed: usize,
 }
 
 /// A point's key in [`Run::read_before`]: its coordinates' bits.
@@ -2544,6 +2552,7 @@ impl Run<'_> {
                     h = u2.dot(&en.c.coords) - en.r;
                 }
             }
+            self.last_confirmed = self.probes.len();
             if self.debug {
                 eprintln!(
                     "confirm line ν={nu:.12} h={h:.12} over {} entries ({count} members)",
@@ -2675,6 +2684,7 @@ impl Run<'_> {
                     budget: self.budget,
                 });
             }
+            self.progressing()?;
             // Q* before Q (§III.A step 1), the most recently changed corners first.
             let rank = |c: &Corner| if Self::is_q_star(c) { 0 } else { 2 };
             self.stack
@@ -2717,6 +2727,18 @@ impl Run<'_> {
         Ok(())
     }
 
+    /// `NoProgress` once the walk has gone `NO_PROGRESS` probes without confirming a line.
+    fn progressing(&self) -> Result<(), ProbingError> {
+        let since = self.probes.len() - self.last_confirmed;
+        if since >= NO_PROGRESS {
+            return Err(ProbingError::NoProgress {
+                probes: self.probes.len(),
+                since,
+            });
+        }
+        Ok(())
+    }
+
     fn all_joined(&self) -> bool {
         self.len >= 3 && self.e.iter().all(|e| !e.alive || e.joined.is_some())
     }
@@ -2737,6 +2759,7 @@ impl Run<'_> {
         // Whether the walk has confirmed a line other than the anchor's since it started.
         let mut left_first = false;
         for _ in 0..(4 * self.budget + 16) {
+            self.progressing()?;
             if !self.e[anchor].alive || self.e[anchor].joined.is_none() {
                 anchor = self
                     .any_joined()

@@ -763,6 +763,33 @@ fn a_walk_that_repeats_itself_stops_without_spending_the_budget() {
     assert!(repeating > 0, "no trial repeats itself any more");
 }
 
+/// Trial 8845 (near-flat, n = 14) creeps: after its 40th probe the walk probes point after new
+/// point, each far from the last, and confirms no edge, so no reread stops it. Given 5000
+/// probes it spent them all. It now stops as `NoProgress` once 200 probes have passed without
+/// a confirmation, six times the most any of the 29 966 answers over the 30 000 polygons
+/// needed (32).
+#[test]
+fn a_creeping_walk_stops_without_spending_the_budget() {
+    let (poly, disk, start) = trial(8845);
+    assert_eq!(poly.len(), 14);
+    let mut o = RecordingOracle::new(PolygonOracle::new(poly));
+    let opts = ProbeOptions {
+        start_angle: start,
+        max_probes: 5000,
+        ..Default::default()
+    };
+    match reconstruct(&mut o, disk, &opts) {
+        Err(ProbingError::NoProgress { probes, since }) => {
+            assert_eq!(probes, o.count());
+            assert!(
+                since >= 200 && probes < 400,
+                "{probes} probes, {since} since"
+            );
+        }
+        other => panic!("{other:?}"),
+    }
+}
+
 /// Trials 1456 (near-flat, n = 26), 3849 (short edges, n = 77) and 5883 (short edges,
 /// n = 12) reached case c of the walk at the far end of ζ(k) ∩ ∂R that they had probed one
 /// step before: the disk read there was in the ring, but the end stayed where it was, and the
