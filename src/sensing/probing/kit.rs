@@ -55,28 +55,16 @@ pub(crate) fn outer_tangent(c1: Point, r1: f64, c2: Point, r2: f64, left: bool) 
     })
 }
 
-/// The common chord of two circles whose centres differ (see [`circle_chord`]).
-#[derive(Clone, Copy, Debug)]
-pub(crate) struct Chord {
-    /// The chord's midpoint, on the line of centres.
-    pub m: Point,
-    /// The unit vector from c0 to c1 turned a quarter counterclockwise: the crossings are
-    /// m ∓ h·perp.
-    pub perp: Vector,
-    /// The half-length squared, h² (negative where the circles miss).
-    pub h2: f64,
-    /// The distance between the centres.
-    pub l: f64,
-}
-
-/// The common chord of the circles (c0, r0) and (c1, r1); `None` where the centres coincide.
+/// The common chord of two circles whose centres differ: its midpoint m, the unit vector e̅
+/// from c0 to c1 turned a quarter counterclockwise, and the half-length h² (negative where the
+/// circles miss), so that the crossings are m ∓ h·e̅.
 ///
 /// Computed from the smaller circle: m's distance a from that centre is
 /// (r² + (l − R)(l + R)) / 2l, and h² = (r − a)(r + a). The textbook form from c0,
 /// h² = r0² − a0², loses everything when c0's circle is large and the other small: a disk
 /// of radius 2 and one of 1e-7 give h² ≈ 1e-14 as the difference of two numbers near 4, so
 /// h, and the crossings, come out wrong by some 5 % of the small radius.
-pub(crate) fn circle_chord(c0: Point, r0: f64, c1: Point, r1: f64) -> Option<Chord> {
+pub(crate) fn circle_chord(c0: Point, r0: f64, c1: Point, r1: f64) -> Option<(Point, Vector, f64)> {
     let dv = c1 - c0;
     let l = dv.norm();
     if l <= 0.0 || !l.is_finite() {
@@ -90,19 +78,15 @@ pub(crate) fn circle_chord(c0: Point, r0: f64, c1: Point, r1: f64) -> Option<Cho
         ((c1, r1, -e), r0)
     };
     let a = (rs * rs + (l - rb) * (l + rb)) / (2.0 * l);
-    Some(Chord {
-        m: cs + a * es,
-        perp: rot90(e),
-        h2: (rs - a) * (rs + a),
-        l,
-    })
+    Some((cs + a * es, rot90(e), (rs - a) * (rs + a)))
 }
 
 /// The intersection points of two circles; circles within `tol` of tangency meet once.
 pub(crate) fn circle_circle(c1: Point, r1: f64, c2: Point, r2: f64, tol: f64) -> Vec<Point> {
-    let Some(Chord { m, perp, h2, l: d }) = circle_chord(c1, r1, c2, r2) else {
+    let Some((m, p, h2)) = circle_chord(c1, r1, c2, r2) else {
         return vec![];
     };
+    let d = (c2 - c1).norm();
     if d > r1 + r2 + tol || d < (r1 - r2).abs() - tol {
         return vec![];
     }
@@ -113,7 +97,7 @@ pub(crate) fn circle_circle(c1: Point, r1: f64, c2: Point, r2: f64, tol: f64) ->
         return vec![c1 + a * e];
     }
     let h = h2.max(0.0).sqrt();
-    vec![m + h * perp, m - h * perp]
+    vec![m + h * p, m - h * p]
 }
 
 #[cfg(test)]

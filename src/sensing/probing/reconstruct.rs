@@ -31,7 +31,7 @@
 //! chain(i) leaves D first, the arc of ∂D between the two chains (a *gap*, whose exit is in Q).
 
 use super::audit;
-use super::kit::{circle_chord, Chord};
+use super::kit::circle_chord;
 use super::refit;
 use super::{Disk, ProbeOptions, ProbeOracle, ProbeRecord, ProbingError, Strategy, Tolerances};
 use crate::geometry::{cross, Containment, ConvexPolygon, Point, Vector};
@@ -798,12 +798,13 @@ pub(super) fn line_circle(o: Point, d: Vector, c: Point, r: f64) -> Option<[f64;
 /// The intersection points of two circles (none, or two, possibly equal), computed from the
 /// smaller circle ([`circle_chord`]).
 fn circle_circle(c0: Point, r0: f64, c1: Point, r1: f64) -> arrayvec::ArrayVec<Point, 2> {
-    let Some(Chord { m, perp, h2, l }) = circle_chord(c0, r0, c1, r1) else {
-        return arrayvec::ArrayVec::new();
-    };
+    let l = (c1 - c0).norm();
     if l > r0 + r1 || l < (r0 - r1).abs() {
         return arrayvec::ArrayVec::new();
     }
+    let Some((m, perp, h2)) = circle_chord(c0, r0, c1, r1) else {
+        return arrayvec::ArrayVec::new();
+    };
     let h = h2.max(0.0).sqrt();
     [m - perp * h, m + perp * h].into()
 }
