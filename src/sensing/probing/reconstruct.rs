@@ -798,6 +798,8 @@ pub(super) fn line_circle(o: Point, d: Vector, c: Point, r: f64) -> Option<[f64;
 /// The intersection points of two circles (none, or two, possibly equal), computed from the
 /// smaller circle ([`circle_chord`]).
 fn circle_circle(c0: Point, r0: f64, c1: Point, r1: f64) -> arrayvec::ArrayVec<Point, 2> {
+    // Most circles tested here miss: telling so from the distance alone, before the chord
+    // (which takes it again), costs less than computing the chord first.
     let l = (c1 - c0).norm();
     if l > r0 + r1 || l < (r0 - r1).abs() {
         return arrayvec::ArrayVec::new();
