@@ -14,7 +14,7 @@ pub mod predicates;
 pub mod random;
 
 pub use decompose::{convex_decomposition, triangulate};
-pub use distance::{point_segment_distance, project_on_segment};
+pub use distance::{point_segment_distance, point_segment_distance_accurate, project_on_segment};
 pub use hull::convex_hull;
 pub use minimize::golden_section_min;
 pub use polygon::{Containment, Polygon, PolygonError, PolygonWarning};
