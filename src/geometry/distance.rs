@@ -212,6 +212,59 @@ mod tests {
         );
     }
 
+    /// A polygon's boundary distance (the plain distance picks the candidate edges, the
+    /// accurate one measures them) against the exact distance to its nearest edge, for points
+    /// 1e-12 to 1e-3 outside an edge or a vertex of random convex polygons near (10, 10).
+    #[test]
+    fn boundary_distance_matches_exact_integer_arithmetic_near_ten() {
+        use crate::geometry::Polygon;
+        use rand::{Rng, SeedableRng};
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(11);
+        let (mut worst, mut points) = (0.0f64, 0);
+        for _ in 0..2000 {
+            let n = rng.random_range(3..40);
+            let mut th: Vec<f64> = (0..n)
+                .map(|_| rng.random_range(0.0..std::f64::consts::TAU))
+                .collect();
+            th.sort_by(f64::total_cmp);
+            th.dedup_by(|x, y| (*x - *y).abs() < 1e-3);
+            if th.len() < 3 {
+                continue;
+            }
+            let vs: Vec<(i128, i128)> = th
+                .iter()
+                .map(|t| (grid(10.0 + t.cos()), grid(10.0 + t.sin())))
+                .collect();
+            let Ok(poly) = Polygon::new(vs.iter().map(|&v| at(v)).collect()) else {
+                continue;
+            };
+            for _ in 0..20 {
+                // Off edge i, at a foot from just before its start to just past its end.
+                let i = rng.random_range(0..vs.len());
+                let (a, b) = (vs[i], vs[(i + 1) % vs.len()]);
+                let (ex, ey) = ((b.0 - a.0) as f64, (b.1 - a.1) as f64);
+                let len = ex.hypot(ey);
+                let s = rng.random_range(-0.01..1.01);
+                let h = 10f64.powf(rng.random_range(-12.0..-3.0)) / UNIT;
+                let p = (
+                    a.0 + (s * ex + h * ey / len).round() as i128,
+                    a.1 + (s * ey - h * ex / len).round() as i128,
+                );
+                if poly.contains(&at(p)) {
+                    continue;
+                }
+                let truth = (0..vs.len())
+                    .map(|j| exact(p, vs[j], vs[(j + 1) % vs.len()]))
+                    .fold(f64::INFINITY, f64::min);
+                let got = poly.boundary_distance(&at(p));
+                worst = worst.max((got - truth).abs() / truth);
+                points += 1;
+            }
+        }
+        assert!(points > 20_000, "only {points} points outside");
+        assert!(worst < 8.0 * f64::EPSILON, "relative error {worst:e}");
+    }
+
     #[test]
     fn accurate_distance_of_degenerate_segments_and_endpoints() {
         let a = pt(10.1, -3.7);

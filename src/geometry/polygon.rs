@@ -320,10 +320,26 @@ impl Polygon {
         self.containment(p) != Containment::Outside
     }
 
-    /// Euclidean distance from `p` to the boundary (exact to rounding; O(n)).
+    /// Euclidean distance from `p` to the boundary, within a few units in the last place of the
+    /// distance itself (O(n)).
+    ///
+    /// Every edge is measured with [`point_segment_distance`], whose error is a few units in the
+    /// last place of the coordinates; the edges that could be nearest within that error are
+    /// measured again with [`super::point_segment_distance_accurate`]. A proximity probe at
+    /// 10⁻¹⁰ from an edge near coordinates 10 thus reads to about 10⁻²⁶, not 10⁻¹⁵.
     pub fn boundary_distance(&self, p: &Point) -> f64 {
+        let mut plain = f64::INFINITY;
+        let mut scale = p.x.abs().max(p.y.abs());
+        for (a, b) in self.edges() {
+            plain = plain.min(point_segment_distance(p, &a, &b));
+            scale = scale.max(a.x.abs().max(a.y.abs()));
+        }
+        // A generous bound on the error of the plain distance: the foot is rounded at the
+        // coordinates' precision, then subtracted from p.
+        let slack = 2.0 * (64.0 * f64::EPSILON * scale);
         self.edges()
-            .map(|(a, b)| point_segment_distance(p, &a, &b))
+            .filter(|(a, b)| point_segment_distance(p, a, b) <= plain + slack)
+            .map(|(a, b)| super::point_segment_distance_accurate(p, &a, &b))
             .fold(f64::INFINITY, f64::min)
     }
 

@@ -78,7 +78,8 @@ pub fn read_cone(scene: &dyn Scene, site: &Point) -> Result<Tangents, SensorErro
 }
 
 /// A proximity-probe reading: the distance from `site` to the nearest part boundary, or −1 when
-/// the site is inside a part (Adler et al., §I). Exact to rounding (from the polygons' edges).
+/// the site is inside a part (Adler et al., §I). Within a few units in the last place of the
+/// distance itself ([`Polygon::boundary_distance`](crate::geometry::Polygon::boundary_distance)).
 pub fn read_probe(scene: &dyn Scene, site: &Point) -> f64 {
     let parts = scene.part_polygons();
     let mut best = f64::INFINITY;

@@ -21,8 +21,9 @@ impl<O: ProbeOracle + ?Sized> ProbeOracle for &mut O {
     }
 }
 
-/// The exact probe of one polygon: the distance to its boundary (exact to rounding, from its
-/// edges), −1 strictly inside (exact containment). A point on the boundary reads 0.
+/// The exact probe of one polygon: the distance to its boundary (within a few units in the last
+/// place of the distance itself, [`Polygon::boundary_distance`]), −1 strictly inside (exact
+/// containment). A point on the boundary reads 0.
 ///
 /// ```
 /// use tabletop::geometry::{pt, Polygon};

@@ -270,6 +270,8 @@ pub fn reconstruct_traced(
         rereads: 0,
         asked: arrayvec::ArrayVec::new(),
         last_confirmed: 0,
+        #[cfg(test)]
+        rules_off: RULES_OFF.with(|c| c.get()),
     };
     let outcome = run.go(opts.start_angle).and_then(|v| {
         if opts.verify {
@@ -863,6 +865,49 @@ impl Corner {
     }
 }
 
+/// The walk's rules for cases the paper's exact arithmetic never meets, each named after the
+/// `Run` method or test that describes it. Every one is always on; the unit tests switch one
+/// off ([`RULES_OFF`]) to show that the trials they name need it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(super) enum Rule {
+    /// A case c end probed before is probed halfway instead (`phase2`).
+    CaseCHalfway,
+    /// The first run's line confirmed again ends the walk (`Run::come_round`).
+    ComeRound,
+    /// A run carrying on a confirmed run of the same edge takes one fit (`Run::refit_union`).
+    RefitUnion,
+    /// A corner crowding a vertex is probed halfway (`Run::crowds_vertex`).
+    CrowdsVertex,
+    /// A break below `MERGE_TURN` whose merged line misses a point stays a vertex.
+    MergeFit,
+    /// A tiny disk beside a known point is condensed into it (`condense_pair`).
+    TinyDiskGivesWay,
+    /// A known point within `INSIDE_SLACK` zero tolerances inside a disk is on its circle.
+    InsideSlack,
+    /// A tangent point past a vertex, inside the next disk, moves to the circles' crossing.
+    TangentPointPastEnd,
+    /// A vertex's rough line with a disk wholly beyond it turns (`Run::rough_line_beyond`).
+    RoughLineBeyond,
+    /// The same for a point's single rough line, both ways.
+    RoughSingleLineBeyond,
+    /// One line taken twice places no vertex (`Run::virtual_vertex_at`).
+    OneLineTwice,
+    /// Rough lines and a vertex mark give way to a confirmed edge (`Run::join`).
+    RoughGivesWay,
+    /// A stray disk through a known point is dropped (`Run::stray_through`).
+    StrayThrough,
+    /// A walk that confirms no line in `NO_PROGRESS` probes stops (`Run::progressing`).
+    NoProgress,
+    /// The answer's edges are refitted to every reading ([`ProbeOptions::refit`]).
+    Refit,
+}
+
+#[cfg(test)]
+thread_local! {
+    /// The rules switched off for runs started on this thread, a bit per [`Rule`] (tests only).
+    pub(super) static RULES_OFF: std::cell::Cell<u32> = const { std::cell::Cell::new(0) };
+}
+
 struct Run<'o> {
     oracle: &'o mut dyn ProbeOracle,
     probes: Vec<ProbeRecord>,
@@ -924,6 +969,9 @@ struct Run<'o> {
     asked: arrayvec::ArrayVec<Point, 4>,
     /// How many probes had been taken when a line was last confirmed (`NO_PROGRESS`).
     last_confirmed: usize,
+    /// [`RULES_OFF`] when the run started.
+    #[cfg(test)]
+    rules_off: u32,
 }
 
 /// A point's key in [`Run::read_before`]: its coordinates' bits.
@@ -964,6 +1012,18 @@ impl std::hash::Hasher for BitsHasher {
 }
 
 impl Run<'_> {
+    /// Whether `rule` is on: always, but in a unit test that switched it off.
+    #[inline(always)]
+    fn rule(&self, rule: Rule) -> bool {
+        #[cfg(test)]
+        return self.rules_off & (1 << rule as u32) == 0;
+        #[cfg(not(test))]
+        {
+            let _ = rule;
+            true
+        }
+    }
+
     fn bad(&self, what: impl Into<String>) -> ProbingError {
         ProbingError::Inconsistent {
             probes: self.probes.len(),
@@ -1181,7 +1241,11 @@ impl Run<'_> {
         }
         let vs = self.phase2()?;
         let vs = self.audit(vs)?;
-        Ok(if self.refit { self.refit(vs) } else { vs })
+        Ok(if self.refit && self.rule(Rule::Refit) {
+            self.refit(vs)
+        } else {
+            vs
+        })
     }
 
     /// The refit (`refit.rs`): each edge's line fitted to every reading that touches its
@@ -1873,8 +1937,16 @@ impl Run<'_> {
                 let (p, d) = if ar == 0.0 { (j, k) } else { (k, j) };
                 let (pc, dc, dr) = (self.e[p].c, self.e[d].c, self.e[d].r);
                 let delta = (pc - dc).norm() - dr;
-                if delta < -INSIDE_SLACK * tol.zero {
-                    if let Some(y) = self.tangent_point_past_end(p, d) {
+                let slack = if self.rule(Rule::InsideSlack) {
+                    INSIDE_SLACK
+                } else {
+                    1.0
+                };
+                if delta < -slack * tol.zero {
+                    if let Some(y) = self
+                        .tangent_point_past_end(p, d)
+                        .filter(|_| self.rule(Rule::TangentPointPastEnd))
+                    {
                         if self.debug {
                             eprintln!(
                                 "tangent point #{p} {:e} inside disk #{d}: moved {:e} to the crossing",
@@ -1900,7 +1972,11 @@ impl Run<'_> {
                 // ∂P passes within r of its centre, and a known point within r of its circle
                 // says as much: the disk is condensed into it. Left beside it, the walk probed
                 // the disk's feasible arc again and read p once more (trial 8134).
-                if delta > tol.zero && (delta > dr || self.tangent_error(dr) <= POINT_LINE_TURN) {
+                if delta > tol.zero
+                    && (delta > dr
+                        || self.tangent_error(dr) <= POINT_LINE_TURN
+                        || !self.rule(Rule::TinyDiskGivesWay))
+                {
                     if self.rough_line_beyond(p, d) {
                         return Ok(Some([p, self.prev(p), self.next(p)].into()));
                     }
@@ -2104,6 +2180,13 @@ impl Run<'_> {
             return false;
         }
         let single = turn(lo, hi).abs() <= SAME_NORMAL;
+        if !self.rule(if single {
+            Rule::RoughSingleLineBeyond
+        } else {
+            Rule::RoughLineBeyond
+        }) {
+            return false;
+        }
         let leaving = self.next(p) == d;
         let confirmed = if leaving {
             en.joined.is_some()
@@ -2337,10 +2420,14 @@ impl Run<'_> {
         // a point of an edge a vertex (trial 2428, whose walk then cycled). A vertex mark
         // goes with them: a zero reading at a corner of ∂R that was sharp only by the rough
         // tangent is no better evidence of a vertex than the tangent (trial 6901).
+        let give_way = self.rule(Rule::RoughGivesWay);
         for i in [j, k] {
             let en = &mut self.e[i];
             let within = |a: f64| turn(nu, a).abs() <= en.rough;
-            if en.rough > 0.0 && en.lines.is_some_and(|(lo, hi)| within(lo) && within(hi)) {
+            if give_way
+                && en.rough > 0.0
+                && en.lines.is_some_and(|(lo, hi)| within(lo) && within(hi))
+            {
                 en.lines = None;
                 en.rough = 0.0;
                 en.vertex = false;
@@ -2569,7 +2656,9 @@ impl Run<'_> {
                 }
             }
             // A run that carries on a confirmed run of the same edge: both on one fit.
-            (nu, h) = self.refit_union(run[0], l, nu, h);
+            if self.rule(Rule::RefitUnion) {
+                (nu, h) = self.refit_union(run[0], l, nu, h);
+            }
             for idx in 0..run.len() - 1 {
                 self.join(run[idx], run[idx + 1], nu, h);
             }
@@ -2629,7 +2718,7 @@ impl Run<'_> {
             }
             // A new known point only: a point's neighbourhood changes little when it is
             // revisited.
-            if did.is_none() && i == id && self.e[i].is_point() {
+            if did.is_none() && i == id && self.e[i].is_point() && self.rule(Rule::StrayThrough) {
                 if let Some(d) = self.stray_through(i) {
                     let (dp, dn) = (self.prev(d), self.next(d));
                     if self.debug {
@@ -2732,7 +2821,7 @@ impl Run<'_> {
     /// `NoProgress` once the walk has gone `NO_PROGRESS` probes without confirming a line.
     fn progressing(&self) -> Result<(), ProbingError> {
         let since = self.probes.len() - self.last_confirmed;
-        if since >= NO_PROGRESS {
+        if since >= NO_PROGRESS && self.rule(Rule::NoProgress) {
             return Err(ProbingError::NoProgress {
                 probes: self.probes.len(),
                 since,
@@ -2789,7 +2878,10 @@ impl Run<'_> {
                 let first = self.e[anchor].joined.map_or(nu, |(n, _)| n);
                 if turn(nu, first).abs() > SAME_NORMAL {
                     left_first = true;
-                } else if left_first && self.come_round(j, anchor, nu, h)? {
+                } else if left_first
+                    && self.rule(Rule::ComeRound)
+                    && self.come_round(j, anchor, nu, h)?
+                {
                     continue;
                 }
             }
@@ -2898,7 +2990,9 @@ impl Run<'_> {
                     // same, round after round (`Repeating`). Probe ∂S(k) halfway between j
                     // and k instead, as where the corner is a known point, standing off the
                     // line.
-                    if self.read_before.contains_key(&bits(self.nudged(x, n).0)) {
+                    if self.rule(Rule::CaseCHalfway)
+                        && self.read_before.contains_key(&bits(self.nudged(x, n).0))
+                    {
                         let (y, u, stand) = self.halfway_probe(j, k)?;
                         off = Some(stand);
                         step = "case c known, halfway";
@@ -2930,6 +3024,7 @@ impl Run<'_> {
                 } if (x - self.e[j].c).norm() <= self.tol.point
                     || (self.e[k].is_point() && (x - self.e[k].c).norm() <= self.tol.point)
                     || (matches!((on_i, on_k), (Piece::Out, Piece::In))
+                        && self.rule(Rule::CrowdsVertex)
                         && self.crowds_vertex(j, k, x, nk)?) =>
                 {
                     // The corner is a known point: probing it tells nothing (or it lies so
@@ -3105,7 +3200,7 @@ impl Run<'_> {
         } else if let Some((lo, _)) = en.lines {
             (self.trig.u(lo).dot(&(x - en.c))).abs() <= self.tol.zero
                 && (x - en.c).norm() > self.tol.point
-                && turn(ni, lo).abs() > SAME_NORMAL
+                && (turn(ni, lo).abs() > SAME_NORMAL || !self.rule(Rule::OneLineTwice))
         } else {
             false
         }
@@ -3394,10 +3489,11 @@ impl Run<'_> {
                 let (a, b) = (breaks[(t + nb - 1) % nb], breaks[(t + 1) % nb]);
                 let (_, h, un) = fit(a, b);
                 let len = (b + m - a) % m;
-                let misses = (1..len).any(|o| {
-                    let c = self.e[ring[(a + o) % m]].c;
-                    (un.dot(&c.coords) - h).abs() > MERGE_FIT * self.tol.zero
-                });
+                let misses = self.rule(Rule::MergeFit)
+                    && (1..len).any(|o| {
+                        let c = self.e[ring[(a + o) % m]].c;
+                        (un.dot(&c.coords) - h).abs() > MERGE_FIT * self.tol.zero
+                    });
                 if misses {
                     kept.push(breaks[t]);
                 } else {

@@ -1,6 +1,7 @@
 //! Tests of Algorithms 1 and 2 against the true polygons (independent oracle: the polygon that
 //! produced the readings).
 
+use super::reconstruct::{Rule, RULES_OFF};
 use super::*;
 use crate::geometry::{pt, ConvexPolygon, Point, Polygon, Vector};
 use rand::{Rng, SeedableRng};
@@ -704,26 +705,173 @@ fn random_case(rng: &mut ChaCha8Rng, t: usize) -> (Family, Polygon, Disk, f64) {
     (fam, poly, disk, start)
 }
 
-/// Trials (t, n) of [`ten_thousand_random_polygons`], each an n-gon that must match and stay
-/// within its bound ([`check_one`]).
-fn check_trials(cases: &[(usize, usize)]) {
-    for &(t, n) in cases {
-        let (poly, disk, start) = trial(t);
-        assert_eq!(poly.len(), n, "trial {t}");
-        check_one(&poly, disk, start).unwrap_or_else(|e| panic!("trial {t}: {e}"));
+/// Switches `rule` off for the runs this thread starts, until dropped.
+struct RuleOff;
+
+impl RuleOff {
+    fn new(rule: Rule) -> RuleOff {
+        RULES_OFF.with(|c| c.set(1 << rule as u32));
+        RuleOff
     }
 }
 
-/// Trials 2428 (near-flat, n = 11) and 3184 (near-flat, n = 16) walk round a loop of points
+impl Drop for RuleOff {
+    fn drop(&mut self) {
+        RULES_OFF.with(|c| c.set(0));
+    }
+}
+
+/// Trials (t, n) of [`ten_thousand_random_polygons`] that need `rule`: each n-gon matches and
+/// stays within its bound ([`check_one`]; with `bound` false only within its budget,
+/// [`check_answer`]), and fails that same check with the rule switched off.
+fn needs_rule(rule: Rule, bound: bool, cases: &[(usize, usize)]) {
+    let check = |poly: &Polygon, disk: Disk, start: f64| {
+        if bound {
+            check_one(poly, disk, start)
+        } else {
+            check_answer(poly, disk, start)
+        }
+    };
+    for &(t, n) in cases {
+        let (poly, disk, start) = trial(t);
+        assert_eq!(poly.len(), n, "trial {t}");
+        check(&poly, disk, start).unwrap_or_else(|e| panic!("trial {t}: {e}"));
+        let _off = RuleOff::new(rule);
+        assert!(
+            check(&poly, disk, start).is_err(),
+            "trial {t} passes without {rule:?} too"
+        );
+    }
+}
+
+/// Runs of the noise test's sequence ([`NoisyCase`]) that need `rule`: each answers with it
+/// and ends in a typed error without it.
+fn needs_rule_noisy(rule: Rule, runs: &[usize]) {
+    for &t in runs {
+        let case = NoisyCase::nth(t);
+        assert!(case.run().is_some(), "noisy run {t} gives no answer");
+        let _off = RuleOff::new(rule);
+        assert!(
+            case.run().is_none(),
+            "noisy run {t} answers without {rule:?} too"
+        );
+    }
+}
+
+/// The trials of [`ten_thousand_random_polygons`] that need a rule (`PROBE_RULE=name`, as in
+/// [`Rule`]; `PROBE_TRIALS=n`, 10 000 by default; `PROBE_NOISY=n` for the first n runs of the
+/// noise test instead, answering with the rule and not without it or the other way round): those that pass [`check_one`] (or only
+/// [`check_answer`], marked "over the bound") with it and fail the same check without it, and
+/// how they fail; and those that answer (within their budgets) only without it. For choosing
+/// the trials of a rule's test, and for judging the rule.
+#[test]
+#[ignore = "a tool: lists the trials that need the rule named by PROBE_RULE"]
+fn trials_that_need_a_rule() {
+    let name = std::env::var("PROBE_RULE").expect("PROBE_RULE=name of a Rule");
+    let rule = ALL_RULES
+        .iter()
+        .copied()
+        .find(|r| format!("{r:?}") == name)
+        .unwrap_or_else(|| panic!("no rule {name}; the rules are {ALL_RULES:?}"));
+    if let Some(runs) = std::env::var("PROBE_NOISY")
+        .ok()
+        .and_then(|v| v.parse::<usize>().ok())
+    {
+        let mut rng = ChaCha8Rng::seed_from_u64(5);
+        let (mut found, mut hurt) = (0, 0);
+        for t in 0..runs {
+            let case = NoisyCase::new(&mut rng, t);
+            let on = case.run().is_some();
+            let _off = RuleOff::new(rule);
+            match (on, case.run().is_some()) {
+                (true, false) => {
+                    found += 1;
+                    eprintln!("needs {rule:?}: noisy run {t}");
+                }
+                (false, true) => {
+                    hurt += 1;
+                    eprintln!("hurt by {rule:?}: noisy run {t}");
+                }
+                _ => {}
+            }
+        }
+        eprintln!("{found} of {runs} noisy runs need {rule:?}; {hurt} answer only without it");
+        return;
+    }
+    let trials: usize = std::env::var("PROBE_TRIALS")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(10_000);
+    let mut rng = ChaCha8Rng::seed_from_u64(1);
+    let (mut found, mut hurt) = (0, 0);
+    for t in 0..trials {
+        let (fam, poly, disk, start) = random_case(&mut rng, t);
+        let bound = match (
+            check_one(&poly, disk, start),
+            check_answer(&poly, disk, start),
+        ) {
+            (Ok(_), _) => true,
+            (Err(_), Ok(_)) => false,
+            (Err(e), Err(_)) => {
+                let _off = RuleOff::new(rule);
+                if check_answer(&poly, disk, start).is_ok() {
+                    hurt += 1;
+                    eprintln!(
+                        "hurt by {rule:?}: ({t}, {}) {}: {e}",
+                        poly.len(),
+                        fam.name()
+                    );
+                }
+                continue;
+            }
+        };
+        let _off = RuleOff::new(rule);
+        let off = if bound {
+            check_one(&poly, disk, start).err()
+        } else {
+            check_answer(&poly, disk, start).err()
+        };
+        if let Some(e) = off {
+            found += 1;
+            let over = if bound { "" } else { " (over the bound)" };
+            eprintln!(
+                "needs {rule:?}: ({t}, {}) {}{over}: {e}",
+                poly.len(),
+                fam.name()
+            );
+        }
+    }
+    eprintln!("{found} of {trials} trials need {rule:?}; {hurt} answer only without it");
+}
+
+const ALL_RULES: [Rule; 15] = [
+    Rule::CaseCHalfway,
+    Rule::ComeRound,
+    Rule::RefitUnion,
+    Rule::CrowdsVertex,
+    Rule::MergeFit,
+    Rule::TinyDiskGivesWay,
+    Rule::InsideSlack,
+    Rule::TangentPointPastEnd,
+    Rule::RoughLineBeyond,
+    Rule::RoughSingleLineBeyond,
+    Rule::OneLineTwice,
+    Rule::RoughGivesWay,
+    Rule::StrayThrough,
+    Rule::NoProgress,
+    Rule::Refit,
+];
+
+/// Trials 8881 (near-flat, n = 12) and 26637 (short edges, n = 23) walk round a loop of points
 /// they have already probed, while the ring only gains copies of their disks. A point probed
 /// before is not probed again (its reading is known), so the loop costs no probes, and the run
 /// stops as repeating itself after `REREADS` rereads in a row, with the default budget of
 /// 100 000 probes untouched. Were each turn probed again, the run would spend the whole budget.
-/// (Trials 5190 and 4948, here first, now answer: the rough-line rule and `line_circle`.)
+/// (The trials here before, 5190, 4948, 2428 and 3184, now answer or fail otherwise.)
 #[test]
 fn a_walk_that_repeats_itself_stops_without_spending_the_budget() {
     let mut repeating = 0;
-    for (t, n) in [(2428, 11), (3184, 16)] {
+    for (t, n) in [(8881, 12), (26637, 23)] {
         let (poly, disk, start) = trial(t);
         assert_eq!(poly.len(), n, "trial {t}");
         let mut o = RecordingOracle::new(PolygonOracle::new(poly.clone()));
@@ -763,42 +911,53 @@ fn a_walk_that_repeats_itself_stops_without_spending_the_budget() {
     assert!(repeating > 0, "no trial repeats itself any more");
 }
 
-/// Trial 8845 (near-flat, n = 14) creeps: after its 40th probe the walk probes point after new
-/// point, each far from the last, and confirms no edge, so no reread stops it. Given 5000
-/// probes it spent them all. It now stops as `NoProgress` once 200 probes have passed without
-/// a confirmation, six times the most any of the 29 966 answers over the 30 000 polygons
-/// needed (32).
+/// Trials 16387 (near-flat, n = 26) and 23254 (near-flat, n = 19) of the 30 000 creep: given
+/// 5000 probes, their walks probe point after new point and confirm no edge, so no reread
+/// stops them. They stop as `NoProgress` once 200 probes have passed without a confirmation,
+/// six times the most any of the 29 966 answers over the 30 000 polygons needed (32). Without
+/// the rule 16387 runs on past 1000 probes, and 23254 to 480.
 #[test]
 fn a_creeping_walk_stops_without_spending_the_budget() {
-    let (poly, disk, start) = trial(8845);
-    assert_eq!(poly.len(), 14);
-    let mut o = RecordingOracle::new(PolygonOracle::new(poly));
-    let opts = ProbeOptions {
-        start_angle: start,
-        max_probes: 5000,
-        ..Default::default()
-    };
-    match reconstruct(&mut o, disk, &opts) {
-        Err(ProbingError::NoProgress { probes, since }) => {
-            assert_eq!(probes, o.count());
-            assert!(
-                since >= 200 && probes < 400,
-                "{probes} probes, {since} since"
-            );
-        }
-        other => panic!("{other:?}"),
+    for (t, n) in [(16387, 26), (23254, 19)] {
+        let (poly, disk, start) = trial(t);
+        assert_eq!(poly.len(), n);
+        let opts = ProbeOptions {
+            start_angle: start,
+            max_probes: 5000,
+            ..Default::default()
+        };
+        let mut o = RecordingOracle::new(PolygonOracle::new(poly.clone()));
+        let stopped = match reconstruct(&mut o, disk, &opts) {
+            Err(ProbingError::NoProgress { probes, since }) => {
+                assert_eq!(probes, o.count());
+                assert!(
+                    since >= 200 && probes < 400,
+                    "trial {t}: {probes} probes, {since} since"
+                );
+                probes
+            }
+            other => panic!("trial {t}: {other:?}"),
+        };
+        let _off = RuleOff::new(Rule::NoProgress);
+        let mut o = RecordingOracle::new(PolygonOracle::new(poly));
+        let _ = reconstruct(&mut o, disk, &opts);
+        assert!(
+            o.count() > stopped + 200,
+            "trial {t}: {} probes without the rule, {stopped} with it",
+            o.count()
+        );
     }
 }
 
-/// Trials 1456 (near-flat, n = 26), 3849 (short edges, n = 77) and 5883 (short edges,
-/// n = 12) reached case c of the walk at the far end of ζ(k) ∩ ∂R that they had probed one
-/// step before: the disk read there was in the ring, but the end stayed where it was, and the
-/// walk asked for it again and again until it stopped as repeating itself. A case c whose
-/// point was probed before now probes halfway between j and k; all three answer within their
-/// bounds.
+/// Case c of the walk probes the far end of ζ(k) ∩ ∂R. Where that end was probed one step
+/// before, its disk is in the ring but the end stays where it was, and the walk asked for it
+/// again and again until it stopped as repeating itself. A case c whose point was probed
+/// before now probes halfway between j and k. Trials 14738 and 17663 of the 30 000 (acute-3,
+/// n = 21 each) answer within their bounds; without the rule both repeat themselves.
+/// (1456, 3849 and 5883, here first, no longer need it since the readings are exact.)
 #[test]
 fn a_case_c_end_probed_before_is_probed_halfway_instead() {
-    check_trials(&[(1456, 26), (3849, 77), (5883, 12)]);
+    needs_rule(Rule::CaseCHalfway, true, &[(14738, 21), (17663, 21)]);
 }
 
 /// Trial t of [`ten_thousand_random_polygons`].
@@ -812,42 +971,29 @@ fn trial(t: usize) -> (Polygon, Disk, f64) {
     (poly, disk, start)
 }
 
-/// Trial 6441 (short edges, n = 54) and trial 3552 (short edges, n = 6) came round to their
-/// first edge with Phase 1's disks still between the walk's front and the first run, walked
-/// past it and ran out of probes. The first run's line confirmed again ends the walk
-/// (`Run::come_round`): 6441 now answers within the bound, 3552 in 35 probes, over its bound
-/// of 25 (the walk spent them at a vertex of a 1e-4 edge) but within the budget of 44.
+/// Trial 6441 (short edges, n = 54) came round to its first edge with Phase 1's disks still
+/// between the walk's front and the first run, walked past it and ran out of probes. The first
+/// run's line confirmed again ends the walk (`Run::come_round`). 6441, 347 (acute-3, n = 81)
+/// and 5029 (near-flat, n = 62) answer within their bounds; without the rule each runs out of
+/// its budget. Trial 24825 of the 30 000 (acute-1, n = 15) likewise.
 #[test]
 fn the_walk_comes_round_to_its_first_edge() {
-    let (poly, disk, start) = trial(6441);
-    assert_eq!(poly.len(), 54);
-    check_one(&poly, disk, start).unwrap();
-    let (poly, disk, start) = trial(3552);
-    assert_eq!(poly.len(), 6);
-    check_answer(&poly, disk, start).unwrap();
-    // Trial 4660 (near-flat, n = 12): the ring had wound round twice, a confirmed copy of one
-    // vertex and its edges between the front and the first run; it answers in 60 probes
-    // (bound 45, budget 68).
-    let (poly, disk, start) = trial(4660);
-    assert_eq!(poly.len(), 12);
-    check_answer(&poly, disk, start).unwrap();
-    // Trial 8484 (short edges, n = 12): the two fits of the first edge differ in offset by
-    // 106 `zero`; it answered in 57 probes (bound 44, budget 68), and since a corner crowding
-    // a vertex is probed halfway (`Run::crowds_vertex`) within its bound.
-    let (poly, disk, start) = trial(8484);
-    assert_eq!(poly.len(), 12);
-    check_one(&poly, disk, start).unwrap();
+    needs_rule(
+        Rule::ComeRound,
+        true,
+        &[(6441, 54), (347, 81), (5029, 62), (24825, 15)],
+    );
 }
 
-/// Trials 8242 (near-flat, n = 20) and 9862 (near-flat, n = 18): the walk places a near-flat
-/// vertex 1.9e-7 and 1.4e-7 of the size from the truth, from lines through known points a few
-/// 1e-5 apart; every reading is still explained to 1e-9. The refit (`refit.rs`) fits each
-/// edge's line to all the readings that touch it and places the vertex where the lines cross:
-/// both runs then match to 1e-7 of the size within the bound, with no probe more. (Trial 1285,
-/// here before, has its walk alone within 3e-10 since `line_circle` lost no precision.)
+/// Trials 1285 (near-flat, n = 9), 5929 (near-flat, n = 14) and 9862 (near-flat, n = 18): the
+/// walk places a near-flat vertex 3.6e-7, 6.4e-7 and 3.7e-7 of the size from the truth, from
+/// lines through known points a few 1e-5 apart; every reading is still explained to 1e-9. The
+/// refit (`refit.rs`) fits each edge's line to all the readings that touch it and places the
+/// vertex where the lines cross: the runs then match to 1e-7 of the size within the bound,
+/// with no probe more.
 #[test]
 fn the_refit_places_near_flat_vertices_from_every_reading() {
-    for (t, n) in [(8242, 20), (9862, 18)] {
+    for (t, n) in [(1285, 9), (5929, 14), (9862, 18)] {
         let (poly, disk, start) = trial(t);
         assert_eq!(poly.len(), n);
         let opts = |refit| ProbeOptions {
@@ -873,35 +1019,26 @@ fn the_refit_places_near_flat_vertices_from_every_reading() {
     }
 }
 
-/// Trial 8920 (square, n = 3): edge 1 was first confirmed from three known points within
-/// 4e-8 of its first vertex, its normal 1.3e-8 rad off, then again from a disk 0.7 along it,
-/// exactly; the first fit was kept, and where its line met the tiny tangent at the far vertex,
-/// nearly parallel, the corner lay 2.5e-9 inside P, and the walk probed there. Both runs now
-/// take the fit through the extreme members of the two (`Run::refit_union`): the run answers
-/// with no probe inside (16 probes, over its bound of 14.5; 14 since a corner crowding a
-/// vertex is probed halfway, `Run::crowds_vertex`). Trial 4897 (square, n = 10), over its
-/// bound before (41 probes against 38), answers within it.
+/// A run that carries on a confirmed run of the same edge takes the fit through the extreme
+/// members of the two (`Run::refit_union`): a first fit resting on members 4e-8 apart, its
+/// direction 1.3e-8 rad off, run out to the edge's far end, put a corner inside P. Trial 20659
+/// of the 30 000 (acute-2, n = 55) answers, over its bound but within its budget; without the
+/// rule it repeats itself. (8920 and 4897, here first, no longer need it since the readings
+/// are exact.)
 #[test]
 fn a_line_confirmed_again_takes_the_fit_of_both_runs() {
-    let (poly, disk, start) = trial(8920);
-    assert_eq!(poly.len(), 3);
-    check_one(&poly, disk, start).unwrap();
-    let (poly, disk, start) = trial(4897);
-    assert_eq!(poly.len(), 10);
-    check_one(&poly, disk, start).unwrap();
+    needs_rule(Rule::RefitUnion, false, &[(20659, 55)]);
 }
 
-/// Trials 43, 2446 and 7684 (near-flat, n = 5), 6119 (thin, n = 3) and 5307 (short edges,
-/// n = 4) each went over their bound by one probe. The corner after a vertex (in the first
-/// four one found without a probe, where its feasible arc closed), where the vertex's leaving
-/// line met the next disk's arriving line, lay 1.5e-5 to 3e-5 from it (6.5e-9 in 5307), too
-/// close for the disk probed there to confirm the next edge, and the walk took two more
-/// probes beside it. The
-/// walk now probes halfway to the next disk (`Run::crowds_vertex`), and each run answers
-/// within its bound. The runs are checked against the generating polygon, vertex by vertex.
+/// Trials 43 and 2446 (near-flat, n = 5) and 6119 (thin, n = 3) each went over their bound by
+/// one probe. The corner after a vertex, where the vertex's leaving line met the next disk's
+/// arriving line, lay 1.5e-5 to 3e-5 from it, too close for the disk probed there to confirm
+/// the next edge, and the walk took two more probes beside it. The walk now probes halfway to
+/// the next disk (`Run::crowds_vertex`), and each run answers within its bound; without the
+/// rule each is one probe over.
 #[test]
 fn a_corner_crowding_a_vertex_is_probed_halfway() {
-    check_trials(&[(43, 5), (2446, 5), (7684, 5), (6119, 3), (5307, 4)]);
+    needs_rule(Rule::CrowdsVertex, true, &[(43, 5), (2446, 5), (6119, 3)]);
 }
 
 /// Trial 1774 (square, n = 5): v2 turns by 9.8e-6 rad, below `MERGE_TURN` (1e-5), and the
@@ -911,8 +1048,7 @@ fn a_corner_crowding_a_vertex_is_probed_halfway() {
 /// vertex, and the run matches the generating polygon's five vertices within its bound.
 #[test]
 fn a_vertex_turning_by_less_than_the_merge_turn_is_kept() {
-    let (poly, disk, start) = trial(1774);
-    assert_eq!(poly.len(), 5);
+    let (poly, _, _) = trial(1774);
     let v = poly.vertices();
     let turns: Vec<f64> = (0..5)
         .map(|i| {
@@ -923,38 +1059,44 @@ fn a_vertex_turning_by_less_than_the_merge_turn_is_kept() {
         .collect();
     let flattest = turns.iter().copied().fold(f64::INFINITY, f64::min);
     assert!(flattest < 1e-5, "the flattest turn is {flattest:e}");
-    check_one(&poly, disk, start).unwrap();
+    needs_rule(Rule::MergeFit, true, &[(1774, 5)]);
 }
 
 /// Trial 8134 (near-flat, n = 11): a disk of radius 1.3e-9, too small to fix its tangent,
 /// stood beside a zero reading 5.6e-11 (2.3 `zero`) outside its circle at v0, and the walk
 /// probed the disk's feasible arc and read v0 once more: 41 probes against a bound of 40.5.
-/// A known point within a tiny disk's own radius of its circle now takes the disk's place:
-/// 40 probes. Trials 105 (short edges, n = 6) and 9331 (near-flat, n = 10), which ran out of
-/// their budgets of 44 and 60, answer in 24 and 38 probes, within their bounds.
+/// A known point within a tiny disk's own radius of its circle now takes the disk's place.
+/// It, 105 (short edges, n = 6) and 9331 (near-flat, n = 10) answer within their bounds;
+/// without the rule each is over.
 #[test]
 fn a_tiny_disk_beside_a_known_point_gives_way_to_it() {
-    check_trials(&[(8134, 11), (105, 6), (9331, 10)]);
+    needs_rule(
+        Rule::TinyDiskGivesWay,
+        true,
+        &[(8134, 11), (105, 6), (9331, 10)],
+    );
 }
 
-/// Trial 3427 (near-flat, n = 4): a known point 1.27 `zero` inside a probe disk was taken for
-/// a contradiction; within `INSIDE_SLACK` it is a point on the circle, and the run answers
-/// within its bound.
+/// A zero reading's point is the probed corner itself, while the reading says only that ∂P
+/// passes within `zero` of the probe; so a known point up to `INSIDE_SLACK` (3) `zero` inside
+/// a disk is on its circle, not a contradiction. With exact readings no trial of the 30 000
+/// needs this; with noisy ones, runs 1112 and 2836 of the noise test's sequence answer with
+/// it and end in a contradiction without it.
 #[test]
 fn a_known_point_a_rounding_inside_a_disk_is_on_its_circle() {
-    let (poly, disk, start) = trial(3427);
-    assert_eq!(poly.len(), 4);
-    check_one(&poly, disk, start).unwrap();
+    needs_rule_noisy(Rule::InsideSlack, &[1112, 2836]);
 }
 
-/// Trials 8310 (acute-1, n = 4) and 9417 (acute-1, n = 28): a disk touching P at the acute
-/// vertex ending a confirmed edge was within the tangency tolerance of the edge's line, and its
-/// point of tangency, taken as a point of ∂P, lay 8.5e-8 (3.1e-9) past the vertex, inside the
-/// next disk, a contradiction that ended the run. The point moves to where the two circles
-/// cross (`Run::tangent_point_past_end`), the vertex, and both runs answer within their bounds.
+/// Trial 8310 (acute-1, n = 4): a disk touching P at the acute vertex ending a confirmed edge
+/// was within the tangency tolerance of the edge's line, and its point of tangency, taken as
+/// a point of ∂P, lay 8.5e-8 past the vertex, inside the next disk, a contradiction that ended
+/// the run. The point moves to where the two circles cross (`Run::tangent_point_past_end`),
+/// the vertex, and the run answers within its bound. Trial 12291 of the 30 000 (short edges,
+/// n = 17) answers over its bound; without the rule both end in that contradiction.
 #[test]
 fn a_tangent_point_past_the_vertex_moves_back_to_it() {
-    check_trials(&[(8310, 4), (9417, 28)]);
+    needs_rule(Rule::TangentPointPastEnd, true, &[(8310, 4)]);
+    needs_rule(Rule::TangentPointPastEnd, false, &[(12291, 17)]);
 }
 
 /// Trial 5190 (short edges, n = 9): the vertex v0 before a 1e-4 edge had for its leaving line
@@ -962,70 +1104,67 @@ fn a_tangent_point_past_the_vertex_moves_back_to_it() {
 /// The disk read halfway along the edge lay wholly beyond that line, so the chain from v0
 /// passed between it and P, left D, and the walk went round ∂D again rereading what it had
 /// read until it stopped as `Repeating`. The rough line now turns to the tangent from v0 to
-/// the disk beyond it (`Run::rough_line_beyond`), and the run answers within its bound, as
-/// does trial 9850 (acute-2, n = 79), which had ended with the audit's repair not fitting.
+/// the disk beyond it (`Run::rough_line_beyond`). 5190, 14322 (acute-1, n = 27) and 24825
+/// (acute-1, n = 15) answer within their bounds; without the rule each repeats itself.
 #[test]
 fn a_rough_line_with_a_disk_beyond_it_turns_to_their_tangent() {
-    check_trials(&[(5190, 9), (9850, 79)]);
+    needs_rule(
+        Rule::RoughLineBeyond,
+        true,
+        &[(5190, 9), (14322, 27), (24825, 15)],
+    );
 }
 
 /// The same for a point with one rough line, both its arriving and its leaving line: where the
 /// next disk lies wholly beyond it, both turn to the tangent (`Run::rough_line_beyond`).
-/// Trials 2949 (short edges, n = 9) and 9898 (near-flat, n = 12) went over their bounds (40
-/// probes against 33.5, 58 against 46); they answer in 32 and 46.
+/// Trials 2949 (short edges, n = 9) and 9898 (near-flat, n = 12) answer within their bounds;
+/// without the rule they take 39 probes against 33.5 and 58 against 46.
 #[test]
 fn a_single_rough_line_with_a_disk_beyond_it_turns_both_ways() {
-    check_trials(&[(2949, 9), (9898, 12)]);
+    needs_rule(Rule::RoughSingleLineBeyond, true, &[(2949, 9), (9898, 12)]);
 }
 
-/// Trial 9330 (short edges, n = 4): two zero readings 5.6e-7 apart on a 1e-4 edge were linked
-/// either side of a far disk, and the walk took the edge's line leaving the first and the same
-/// line arriving at the second for two lines through the point where the far disk crossed it,
-/// 0.8 out along the edge's line: a vertex there (`Run::virtual_vertex_at`), and the answer
-/// missed the first reading by 5e-3. One line twice is no vertex: the run answers, right, in 24
-/// probes (over its bound of 18). Trial 27968 of the 30 000 (acute-3, n = 87), which ended with
-/// a known point 0.24 inside a disk, answers within its bound.
+/// Two zero readings on a short edge, linked either side of a far disk: the walk took the
+/// edge's line leaving the first and the same line arriving at the second for two lines
+/// through the point where the far disk crossed it, far out along the edge's line, and placed
+/// a vertex there (`Run::virtual_vertex_at`). One line twice is no vertex. Trials 21651 (short
+/// edges, n = 8) and 21458 (march, n = 54) of the 30 000 answer, right, over their bounds but
+/// within their budgets; without the rule 21651 misses a reading by 0.25 and 21458 runs out of
+/// its budget. (9330 and 27968, here first, no longer need it since the readings are exact.)
 #[test]
 fn one_line_taken_twice_places_no_vertex() {
-    let (poly, disk, start) = trial(9330);
-    assert_eq!(poly.len(), 4);
-    check_answer(&poly, disk, start).unwrap();
-    check_trials(&[(27968, 87)]);
+    needs_rule(Rule::OneLineTwice, false, &[(21651, 8), (21458, 54)]);
 }
 
-/// Trial 6901 (near-flat, n = 5): a disk of radius 5e-7 gave a point just past v0 a tangent
-/// 7.5e-3 rad off edge 0, within its error of 1.1e-2; the point read 0 at a corner of ∂R and
-/// was marked a vertex, and its rough line, a chord across the near-flat v1, led the walk
-/// round a five-probe cycle until the budget ran out. When edge 0 is confirmed through it, the
-/// rough line and the vertex mark give way to the edge (`Run::join`): the run answered, in 27
-/// probes (over its bound of 21.5), and since a corner crowding a vertex is probed halfway
-/// (`Run::crowds_vertex`) in 21.
+/// A point whose only lines are rough tangents within their error of a confirmed line takes
+/// the line instead, and loses a vertex mark that only the rough tangent gave it (`Run::join`):
+/// a tangent 3.3e-5 rad off made a point of an edge a vertex, and the walk cycled. Trials
+/// 13209 (short edges, n = 9), 29005 (near-flat, n = 117) and 29211 (short edges, n = 15)
+/// answer within their bounds; without the rule 29005 repeats itself and the others go over.
 #[test]
 fn a_rough_tangent_does_not_keep_a_false_vertex() {
-    let (poly, disk, start) = trial(6901);
-    assert_eq!(poly.len(), 5);
-    check_one(&poly, disk, start).unwrap();
+    needs_rule(
+        Rule::RoughGivesWay,
+        true,
+        &[(13209, 9), (29005, 117), (29211, 15)],
+    );
 }
 
-/// Trial 14892 of 30 000 (short edges, n = 6): the walk confirmed the edge after v1, which
-/// ends a 1e-4 edge, from three zero readings just past v1 before it read v1 itself, and
-/// linked them before a Phase 1 disk that touches P at v1. When v1 was read, that disk stood
-/// four entries on, so the walk's next corner was on its circle, back at v1, and the run
-/// spent its budget of 44 there. A disk through a known point a few entries away, with a
-/// farther contact between them, is dropped (`Run::stray_through`): the run answers, in 28
-/// probes (over its bound of 25).
+/// A disk through a known point a few entries away, with a farther contact between them, is
+/// dropped (`Run::stray_through`): the ring held it out of order, and the walk's next corner
+/// on its circle was back at the point, where the walk spent its budget (trial 14892 of the
+/// 30 000, before the readings were exact). With exact readings no trial of the 30 000 needs
+/// it; with noisy ones, run 36 of the noise test's sequence answers with it and not without.
 #[test]
 fn a_stray_disk_through_a_known_point_is_dropped() {
-    let (poly, disk, start) = trial(14892);
-    assert_eq!(poly.len(), 6);
-    check_answer(&poly, disk, start).unwrap();
+    needs_rule_noisy(Rule::StrayThrough, &[36]);
 }
 
 /// Algorithm 1 over 10 000 random convex polygons of every family (with the near-degenerate
 /// ones): every run matches the true polygon to 1e-7 of its size, stays within 3.5n + k + 2
 /// probes and never probes inside. Prints the failures by family and kind.
 ///
-/// Known failing (docs/probing.md, "Status"): about one run in 400 fails, most of them in the
+/// Known failing (docs/probing.md, "Status"): about one run in 500 fails, most of them in the
 /// near-flat and short-edges families. Run with
 /// `cargo test --release --lib sensing::probing::tests::ten_thousand_random_polygons -- --ignored --exact --nocapture`
 /// (`PROBE_TRIALS=n` for fewer, `PROBE_ALL=1` to list every failure, `PROBE_TRIAL=i
@@ -1033,7 +1172,7 @@ fn a_stray_disk_through_a_known_point_is_dropped() {
 /// after the k-th, `PROBE_DUMP_ALL=1` the whole ring; `PROBE_BUDGET=m` for a budget of m
 /// probes instead of 4n + 20).
 #[test]
-#[ignore = "Algorithm 1 fails on about 0.25% of random polygons (see docs/probing.md, Status)"]
+#[ignore = "Algorithm 1 fails on about 0.2% of random polygons (see docs/probing.md, Status)"]
 fn ten_thousand_random_polygons() {
     let trials: usize = std::env::var("PROBE_TRIALS")
         .ok()
@@ -1089,27 +1228,54 @@ fn ten_thousand_random_polygons() {
     assert!(fails.is_empty(), "{} of {trials} runs failed", fails.len());
 }
 
-/// Bounded noise never panics or loops: every run returns within its budget, and an answer,
-/// when given, explains every reading to within the widened tolerance (checked here against
-/// the answer itself, independently of the run's own check). Prints how many runs answered
-/// and how far the answers are from the truth, in units of ε (docs/probing.md, Status).
-#[test]
-fn noisy_readings_end_with_an_answer_or_a_typed_error() {
-    let mut rng = ChaCha8Rng::seed_from_u64(5);
-    let (mut answered, mut worst) = (0, 0.0f64);
-    for t in 0..200 {
+/// Run t of [`noisy_readings_end_with_an_answer_or_a_typed_error`]: a polygon of 3 to 11
+/// vertices of a family, read with an error of up to ε (1e-9 R to 1e-3 R), tolerances widened
+/// to match and a budget of 200 probes.
+struct NoisyCase {
+    t: usize,
+    poly: ConvexPolygon,
+    disk: Disk,
+    eps: f64,
+    tol: Tolerances,
+}
+
+impl NoisyCase {
+    fn new(rng: &mut ChaCha8Rng, t: usize) -> NoisyCase {
         let fam = Family::ALL[t % Family::ALL.len()];
         let n = rng.random_range(3..12);
-        let poly = fam.sample(&mut rng, n);
+        let poly = fam.sample(rng, n);
         let disk = Disk::around(&poly, 0.5);
         let eps = 10f64.powf(rng.random_range(-9.0..-3.0)) * disk.radius;
         let tol = Tolerances::for_noise(eps, disk.radius);
+        NoisyCase {
+            t,
+            poly,
+            disk,
+            eps,
+            tol,
+        }
+    }
+
+    /// Run t of the noise test's sequence.
+    fn nth(t: usize) -> NoisyCase {
+        let mut rng = ChaCha8Rng::seed_from_u64(5);
+        for i in 0..t {
+            NoisyCase::new(&mut rng, i);
+        }
+        NoisyCase::new(&mut rng, t)
+    }
+
+    /// The run's answer's distance from the truth in units of ε, or `None` for a typed error.
+    /// Panics should the run exceed its budget, or its answer fail to explain a reading to
+    /// within the widened tolerance (checked here against the answer itself).
+    fn run(&self) -> Option<f64> {
+        let (t, disk, tol) = (self.t, self.disk, self.tol);
         let opts = ProbeOptions {
             tolerances: tol,
             max_probes: 200,
             ..Default::default()
         };
-        let mut o = NoisyOracle::new(PolygonOracle::new((*poly).clone()), eps, t as u64);
+        let mut o = NoisyOracle::new(PolygonOracle::new((*self.poly).clone()), self.eps, t as u64);
         match reconstruct(&mut o, disk, &opts) {
             Ok(r) => {
                 assert!(r.count() <= 200);
@@ -1125,10 +1291,29 @@ fn noisy_readings_end_with_an_answer_or_a_typed_error() {
                         pr.reading
                     );
                 }
-                answered += 1;
-                worst = worst.max(vertex_match(&poly, &r.vertices) / eps);
+                Some(vertex_match(&self.poly, &r.vertices) / self.eps)
             }
-            Err(e) => assert!(!e.to_string().is_empty()),
+            Err(e) => {
+                assert!(!e.to_string().is_empty());
+                None
+            }
+        }
+    }
+}
+
+/// Bounded noise never panics or loops: every run returns within its budget, and an answer,
+/// when given, explains every reading to within the widened tolerance (checked here against
+/// the answer itself, independently of the run's own check). Prints how many runs answered
+/// and how far the answers are from the truth, in units of ε (docs/probing.md, Status).
+#[test]
+fn noisy_readings_end_with_an_answer_or_a_typed_error() {
+    let mut rng = ChaCha8Rng::seed_from_u64(5);
+    let (mut answered, mut worst) = (0, 0.0f64);
+    for t in 0..200 {
+        let case = NoisyCase::new(&mut rng, t);
+        if let Some(err) = case.run() {
+            answered += 1;
+            worst = worst.max(err);
         }
     }
     eprintln!("noisy readings: {answered} of 200 runs answered; worst vertex error {worst:.3e} ε");
