@@ -328,18 +328,27 @@ impl Polygon {
     /// measured again with [`super::point_segment_distance_accurate`]. A proximity probe at
     /// 10⁻¹⁰ from an edge near coordinates 10 thus reads to about 10⁻²⁶, not 10⁻¹⁵.
     pub fn boundary_distance(&self, p: &Point) -> f64 {
-        let mut plain = f64::INFINITY;
-        let mut scale = p.x.abs().max(p.y.abs());
-        for (a, b) in self.edges() {
-            plain = plain.min(point_segment_distance(p, &a, &b));
-            scale = scale.max(a.x.abs().max(a.y.abs()));
-        }
+        let scale = self.vertices.iter().fold(p.x.abs().max(p.y.abs()), |m, v| {
+            m.max(v.x.abs().max(v.y.abs()))
+        });
         // A generous bound on the error of the plain distance: the foot is rounded at the
-        // coordinates' precision, then subtracted from p.
+        // coordinates' precision, then subtracted from p. An edge can be the nearest only if
+        // its plain distance is within twice that of the smallest.
         let slack = 2.0 * (64.0 * f64::EPSILON * scale);
-        self.edges()
-            .filter(|(a, b)| point_segment_distance(p, a, b) <= plain + slack)
-            .map(|(a, b)| super::point_segment_distance_accurate(p, &a, &b))
+        let mut plain = f64::INFINITY;
+        let mut near: smallvec::SmallVec<[(Point, Point, f64); 4]> = smallvec::SmallVec::new();
+        for (a, b) in self.edges() {
+            let d = point_segment_distance(p, &a, &b);
+            if d <= plain + slack {
+                if d < plain {
+                    plain = d;
+                    near.retain(|e| e.2 <= plain + slack);
+                }
+                near.push((a, b, d));
+            }
+        }
+        near.iter()
+            .map(|(a, b, _)| super::point_segment_distance_accurate(p, a, b))
             .fold(f64::INFINITY, f64::min)
     }
 
