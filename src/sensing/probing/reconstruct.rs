@@ -263,6 +263,7 @@ pub fn reconstruct_traced(
         audit_probes: 0,
         refit: opts.refit,
         refit_edges: 0,
+        unrefitted: None,
         read_before: std::collections::HashMap::with_capacity_and_hasher(
             cap.min(opts.max_probes),
             BitsHash,
@@ -274,10 +275,22 @@ pub fn reconstruct_traced(
         rules_off: RULES_OFF.with(|c| c.get()),
     };
     let outcome = run.go(opts.start_angle).and_then(|v| {
-        if opts.verify {
-            run.check_against_readings(&v).map(|()| v)
-        } else {
-            Ok(v)
+        if !opts.verify {
+            return Ok(v);
+        }
+        match run.check_against_readings(&v) {
+            Ok(()) => Ok(v),
+            // The refit's answer misses a reading that the walk's own answer explains: the
+            // walk's answer stands (`Rule::RefitChecked`).
+            Err(e) => match run.unrefitted.take() {
+                Some(w)
+                    if run.rule(Rule::RefitChecked) && run.check_against_readings(&w).is_ok() =>
+                {
+                    run.refit_edges = 0;
+                    Ok(w)
+                }
+                _ => Err(e),
+            },
         }
     });
     let vertices = match outcome {
@@ -900,6 +913,9 @@ pub(super) enum Rule {
     NoProgress,
     /// The answer's edges are refitted to every reading ([`ProbeOptions::refit`]).
     Refit,
+    /// A refitted answer that misses a reading gives way to the walk's, if that explains
+    /// every reading.
+    RefitChecked,
 }
 
 #[cfg(test)]
@@ -960,6 +976,8 @@ struct Run<'o> {
     /// Whether to refit the answer, and how many edges the refit fitted.
     refit: bool,
     refit_edges: usize,
+    /// The answer before the refit moved it, if it did.
+    unrefitted: Option<Vec<Point>>,
     /// Every point probed so far (by its bits) and its reading: the walk may ask for a point
     /// it has already probed, and the reading is then known without a probe.
     read_before: std::collections::HashMap<(u64, u64), f64, BitsHash>,
@@ -1269,6 +1287,7 @@ impl Run<'_> {
                     }
                 }
                 self.refit_edges = f.refitted;
+                self.unrefitted = Some(vs);
                 f.vertices
             }
             _ => vs,

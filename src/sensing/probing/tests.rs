@@ -844,7 +844,7 @@ fn trials_that_need_a_rule() {
     eprintln!("{found} of {trials} trials need {rule:?}; {hurt} answer only without it");
 }
 
-const ALL_RULES: [Rule; 15] = [
+const ALL_RULES: [Rule; 16] = [
     Rule::CaseCHalfway,
     Rule::ComeRound,
     Rule::RefitUnion,
@@ -860,6 +860,7 @@ const ALL_RULES: [Rule; 15] = [
     Rule::StrayThrough,
     Rule::NoProgress,
     Rule::Refit,
+    Rule::RefitChecked,
 ];
 
 /// Trials 8881 (near-flat, n = 12) and 26637 (short edges, n = 23) walk round a loop of points
@@ -1017,6 +1018,15 @@ fn the_refit_places_near_flat_vertices_from_every_reading() {
             r.refit_edges
         );
     }
+}
+
+/// Trial 718 (near-flat, n = 5): the walk's answer explains every reading, but the refit moved
+/// a near-flat vertex so that the answer missed the first reading by 2e-10, and verification
+/// stopped the run. A refitted answer that misses a reading gives way to the walk's when that
+/// explains them all; the run then matches within its bound.
+#[test]
+fn a_refitted_answer_that_misses_a_reading_gives_way_to_the_walks() {
+    needs_rule(Rule::RefitChecked, true, &[(718, 5)]);
 }
 
 /// A run that carries on a confirmed run of the same edge takes the fit through the extreme
