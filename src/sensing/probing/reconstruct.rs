@@ -916,6 +916,9 @@ pub(super) enum Rule {
     /// A refitted answer that misses a reading gives way to the walk's, if that explains
     /// every reading.
     RefitChecked,
+    /// The walk's next point within `point` of the last probe is a stall only if it lies in
+    /// that probe's disk.
+    StallOutsideDisk,
 }
 
 #[cfg(test)]
@@ -2865,6 +2868,8 @@ impl Run<'_> {
             .ok_or_else(|| self.bad("the confirmed edge was lost"))?;
         let mut cur = anchor;
         let mut last: Option<Point> = None;
+        // The reading at `last` (0 for a point known without a probe).
+        let mut last_reading = 0.0;
         let mut stalls = 0;
         // Whether the walk has confirmed a line other than the anchor's since it started.
         let mut left_first = false;
@@ -2986,6 +2991,7 @@ impl Run<'_> {
                         // As a probe there would have been: the walk's next point is judged
                         // a stall against this one.
                         last = Some(y);
+                        last_reading = 0.0;
                         if self.debug {
                             eprintln!("ζ(#{k}) closed after a line at ({:.12}, {:.12})", y.x, y.y);
                         }
@@ -3063,6 +3069,7 @@ impl Run<'_> {
                         }
                         last = Some(y);
                         self.probe_off_line(y, u, off, k)?;
+                        last_reading = self.probes.last().map_or(0.0, |p| p.reading);
                         continue;
                     }
                     let (x, u, stand) = self.halfway_probe(j, k)?;
@@ -3089,7 +3096,13 @@ impl Run<'_> {
             };
             let (mut x, mut nrm, mut after, mut zero, mut at_corner) =
                 (x, nrm, after, zero, at_corner);
-            if last.is_some_and(|l| (l - x).norm() <= self.tol.point) {
+            // A point outside the last probe's disk reads something new, however near.
+            let stall = last.is_some_and(|l| {
+                let d = (l - x).norm();
+                d <= self.tol.point
+                    && (d <= last_reading + self.tol.zero || !self.rule(Rule::StallOutsideDisk))
+            });
+            if stall {
                 // The same point again would read the same: take the next corner along ∂R
                 // that is somewhere else (still a point of Q).
                 stalls += 1;
@@ -3135,6 +3148,7 @@ impl Run<'_> {
                 Some(off) => self.probe_off_line(x, nrm, off, after)?,
                 None => self.probe_at_zero(x, nrm, after, zero, at_corner)?,
             };
+            last_reading = self.probes.last().map_or(0.0, |p| p.reading);
         }
         Err(ProbingError::BudgetExceeded {
             budget: self.budget,

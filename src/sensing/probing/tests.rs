@@ -705,12 +705,16 @@ fn random_case(rng: &mut ChaCha8Rng, t: usize) -> (Family, Polygon, Disk, f64) {
     (fam, poly, disk, start)
 }
 
-/// Switches `rule` off for the runs this thread starts, until dropped.
+/// Switches rules off for the runs this thread starts, until dropped.
 struct RuleOff;
 
 impl RuleOff {
     fn new(rule: Rule) -> RuleOff {
-        RULES_OFF.with(|c| c.set(1 << rule as u32));
+        RuleOff::all(&[rule])
+    }
+
+    fn all(rules: &[Rule]) -> RuleOff {
+        RULES_OFF.with(|c| c.set(rules.iter().fold(0, |m, &r| m | 1 << r as u32)));
         RuleOff
     }
 }
@@ -844,7 +848,7 @@ fn trials_that_need_a_rule() {
     eprintln!("{found} of {trials} trials need {rule:?}; {hurt} answer only without it");
 }
 
-const ALL_RULES: [Rule; 16] = [
+const ALL_RULES: [Rule; 17] = [
     Rule::CaseCHalfway,
     Rule::ComeRound,
     Rule::RefitUnion,
@@ -861,6 +865,7 @@ const ALL_RULES: [Rule; 16] = [
     Rule::NoProgress,
     Rule::Refit,
     Rule::RefitChecked,
+    Rule::StallOutsideDisk,
 ];
 
 /// Trials 8881 (near-flat, n = 12) and 26637 (short edges, n = 23) walk round a loop of points
@@ -912,11 +917,12 @@ fn a_walk_that_repeats_itself_stops_without_spending_the_budget() {
     assert!(repeating > 0, "no trial repeats itself any more");
 }
 
-/// Trials 16387 (near-flat, n = 26) and 23254 (near-flat, n = 19) of the 30 000 creep: given
-/// 5000 probes, their walks probe point after new point and confirm no edge, so no reread
-/// stops them. They stop as `NoProgress` once 200 probes have passed without a confirmation,
-/// six times the most any of the 29 966 answers over the 30 000 polygons needed (32). Without
-/// the rule 16387 runs on past 1000 probes, and 23254 to 480.
+/// Trials 16387 (near-flat, n = 26) and 23254 (near-flat, n = 19) of the 30 000 crept without
+/// `Rule::StallOutsideDisk`: given 5000 probes, their walks probe point after new point and
+/// confirm no edge, so no reread stops them. They stop as `NoProgress` once 200 probes have
+/// passed without a confirmation, six times the most any of the 29 966 answers over the
+/// 30 000 polygons needed (32). Without that rule as well they run on, 16387 past 1000 probes.
+/// (With the stall rule both answer, and no trial of the 30 000 creeps.)
 #[test]
 fn a_creeping_walk_stops_without_spending_the_budget() {
     for (t, n) in [(16387, 26), (23254, 19)] {
@@ -927,19 +933,22 @@ fn a_creeping_walk_stops_without_spending_the_budget() {
             max_probes: 5000,
             ..Default::default()
         };
-        let mut o = RecordingOracle::new(PolygonOracle::new(poly.clone()));
-        let stopped = match reconstruct(&mut o, disk, &opts) {
-            Err(ProbingError::NoProgress { probes, since }) => {
-                assert_eq!(probes, o.count());
-                assert!(
-                    since >= 200 && probes < 400,
-                    "trial {t}: {probes} probes, {since} since"
-                );
-                probes
+        let stopped = {
+            let _off = RuleOff::new(Rule::StallOutsideDisk);
+            let mut o = RecordingOracle::new(PolygonOracle::new(poly.clone()));
+            match reconstruct(&mut o, disk, &opts) {
+                Err(ProbingError::NoProgress { probes, since }) => {
+                    assert_eq!(probes, o.count());
+                    assert!(
+                        since >= 200 && probes < 400,
+                        "trial {t}: {probes} probes, {since} since"
+                    );
+                    probes
+                }
+                other => panic!("trial {t}: {other:?}"),
             }
-            other => panic!("trial {t}: {other:?}"),
         };
-        let _off = RuleOff::new(Rule::NoProgress);
+        let _off = RuleOff::all(&[Rule::StallOutsideDisk, Rule::NoProgress]);
         let mut o = RecordingOracle::new(PolygonOracle::new(poly));
         let _ = reconstruct(&mut o, disk, &opts);
         assert!(
@@ -948,6 +957,23 @@ fn a_creeping_walk_stops_without_spending_the_budget() {
             o.count()
         );
     }
+}
+
+/// Trial 5357 (march, n = 5): the walk's case b probe near v2, on the confirmed edge's line,
+/// read 9.9e-10 from 2.3e-9 past the vertex; the next corner was then v2 itself, 2.3e-9 from
+/// that probe, within `point` (1e-9 R), and the walk took it for a stall: it probed elsewhere,
+/// twice, and went 3.5 probes over its bound. A point outside the last probe's disk reads
+/// something new, however near: it is a stall only inside that disk (or on its circle, to
+/// `zero`). 5357, 6379 (near-flat, n = 7) and 8845 (near-flat, n = 14) answer within their
+/// bounds; without the rule they go over, and 5757 (short edges, n = 66) ends with the audit's
+/// repair missing a reading.
+#[test]
+fn a_point_outside_the_last_disk_is_no_stall() {
+    needs_rule(
+        Rule::StallOutsideDisk,
+        true,
+        &[(5357, 5), (6379, 7), (8845, 14), (5757, 66)],
+    );
 }
 
 /// Case c of the walk probes the far end of ζ(k) ∩ ∂R. Where that end was probed one step
@@ -974,16 +1000,12 @@ fn trial(t: usize) -> (Polygon, Disk, f64) {
 
 /// Trial 6441 (short edges, n = 54) came round to its first edge with Phase 1's disks still
 /// between the walk's front and the first run, walked past it and ran out of probes. The first
-/// run's line confirmed again ends the walk (`Run::come_round`). 6441, 347 (acute-3, n = 81)
-/// and 5029 (near-flat, n = 62) answer within their bounds; without the rule each runs out of
-/// its budget. Trial 24825 of the 30 000 (acute-1, n = 15) likewise.
+/// run's line confirmed again ends the walk (`Run::come_round`). Trials 347 (acute-3, n = 81)
+/// and 9417 (acute-1, n = 28) answer within their bounds; without the rule each runs out of
+/// its budget. (Since the stall rule, 6441 comes round without it.)
 #[test]
 fn the_walk_comes_round_to_its_first_edge() {
-    needs_rule(
-        Rule::ComeRound,
-        true,
-        &[(6441, 54), (347, 81), (5029, 62), (24825, 15)],
-    );
+    needs_rule(Rule::ComeRound, true, &[(347, 81), (9417, 28)]);
 }
 
 /// Trials 1285 (near-flat, n = 9), 5929 (near-flat, n = 14) and 9862 (near-flat, n = 18): the
@@ -1074,16 +1096,16 @@ fn a_vertex_turning_by_less_than_the_merge_turn_is_kept() {
 
 /// Trial 8134 (near-flat, n = 11): a disk of radius 1.3e-9, too small to fix its tangent,
 /// stood beside a zero reading 5.6e-11 (2.3 `zero`) outside its circle at v0, and the walk
-/// probed the disk's feasible arc and read v0 once more: 41 probes against a bound of 40.5.
-/// A known point within a tiny disk's own radius of its circle now takes the disk's place.
-/// It, 105 (short edges, n = 6) and 9331 (near-flat, n = 10) answer within their bounds;
-/// without the rule each is over.
+/// probed the disk's feasible arc and read v0 once more. A known point within a tiny disk's own
+/// radius of its circle now takes the disk's place. Trials 8314 (near-flat, n = 28), 16612
+/// (near-flat, n = 13) and 28815 (short edges, n = 8) answer within their bounds; without the
+/// rule each is over (122 probes against 100, 50 against 48.5, 37 against 30).
 #[test]
 fn a_tiny_disk_beside_a_known_point_gives_way_to_it() {
     needs_rule(
         Rule::TinyDiskGivesWay,
         true,
-        &[(8134, 11), (105, 6), (9331, 10)],
+        &[(8314, 28), (16612, 13), (28815, 8)],
     );
 }
 
@@ -1148,16 +1170,14 @@ fn one_line_taken_twice_places_no_vertex() {
 
 /// A point whose only lines are rough tangents within their error of a confirmed line takes
 /// the line instead, and loses a vertex mark that only the rough tangent gave it (`Run::join`):
-/// a tangent 3.3e-5 rad off made a point of an edge a vertex, and the walk cycled. Trials
-/// 13209 (short edges, n = 9), 29005 (near-flat, n = 117) and 29211 (short edges, n = 15)
-/// answer within their bounds; without the rule 29005 repeats itself and the others go over.
+/// a tangent 3.3e-5 rad off made a point of an edge a vertex, and the walk cycled. Trial 13209
+/// (short edges, n = 9) answers within its bound, 18870 (short edges, n = 20) and 23451 (short
+/// edges, n = 12) over theirs but within their budgets; without the rule 13209 goes over and
+/// the others repeat themselves.
 #[test]
 fn a_rough_tangent_does_not_keep_a_false_vertex() {
-    needs_rule(
-        Rule::RoughGivesWay,
-        true,
-        &[(13209, 9), (29005, 117), (29211, 15)],
-    );
+    needs_rule(Rule::RoughGivesWay, true, &[(13209, 9)]);
+    needs_rule(Rule::RoughGivesWay, false, &[(18870, 20), (23451, 12)]);
 }
 
 /// A disk through a known point a few entries away, with a farther contact between them, is
