@@ -406,7 +406,8 @@ const OFF_LINE: f64 = 1e-2;
 /// each other. A zero reading's point is the probed corner itself, while the reading only says
 /// ∂P passes within `zero` of the probe pushed a nudge off it; a point found by a probe off its
 /// line is within two `zero` (`probe_off_line`). At one `zero`, a point 1.27 `zero` inside a
-/// disk ended trial 3427 (near-flat, n = 4) with an error.
+/// disk ended trial 3427 (near-flat, n = 4) with an error while readings were rounded at the
+/// coordinates' precision; with exact readings it is noisy runs that need the slack.
 const INSIDE_SLACK: f64 = 3.0;
 /// A feasible arc is closed when its two ends are computed this fraction of `zero` apart or
 /// less (about 1e-14 of D's radius, rounding): an arc that is merely short leaves the contact
@@ -879,8 +880,8 @@ impl Corner {
 }
 
 /// The walk's rules for cases the paper's exact arithmetic never meets, each named after the
-/// `Run` method or test that describes it. Every one is always on; the unit tests switch one
-/// off ([`RULES_OFF`]) to show that the trials they name need it.
+/// `Run` method or test that describes it. Every one is always on; the unit tests switch rules
+/// off ([`RULES_OFF`]) to show that the trials they name need them.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub(super) enum Rule {
     /// A case c end probed before is probed halfway instead (`phase2`).
