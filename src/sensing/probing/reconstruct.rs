@@ -1046,6 +1046,11 @@ impl Run<'_> {
         }
     }
 
+    /// The reading of the last probe taken (0 before any).
+    fn last_probe_reading(&self) -> f64 {
+        self.probes.last().map_or(0.0, |p| p.reading)
+    }
+
     fn bad(&self, what: impl Into<String>) -> ProbingError {
         ProbingError::Inconsistent {
             probes: self.probes.len(),
@@ -2868,9 +2873,8 @@ impl Run<'_> {
             .or_else(|| self.any_joined())
             .ok_or_else(|| self.bad("the confirmed edge was lost"))?;
         let mut cur = anchor;
-        let mut last: Option<Point> = None;
-        // The reading at `last` (0 for a point known without a probe).
-        let mut last_reading = 0.0;
+        // The last point probed (or known without a probe) and its reading (0 then).
+        let mut last: Option<(Point, f64)> = None;
         let mut stalls = 0;
         // Whether the walk has confirmed a line other than the anchor's since it started.
         let mut left_first = false;
@@ -2991,8 +2995,7 @@ impl Run<'_> {
                         self.e[k].zero = 1;
                         // As a probe there would have been: the walk's next point is judged
                         // a stall against this one.
-                        last = Some(y);
-                        last_reading = 0.0;
+                        last = Some((y, 0.0));
                         if self.debug {
                             eprintln!("ζ(#{k}) closed after a line at ({:.12}, {:.12})", y.x, y.y);
                         }
@@ -3063,14 +3066,13 @@ impl Run<'_> {
                     // (`probe_off_line`): the line may be a tangent known only roughly.
                     if let Some((y, u, off)) = self
                         .past_k_probe(j, k)?
-                        .filter(|p| !last.is_some_and(|l| (l - p.0).norm() <= self.tol.point))
+                        .filter(|p| !last.is_some_and(|(l, _)| (l - p.0).norm() <= self.tol.point))
                     {
                         if self.debug {
                             eprintln!("probe past k at ({:.12}, {:.12})", y.x, y.y);
                         }
-                        last = Some(y);
                         self.probe_off_line(y, u, off, k)?;
-                        last_reading = self.probes.last().map_or(0.0, |p| p.reading);
+                        last = Some((y, self.last_probe_reading()));
                         continue;
                     }
                     let (x, u, stand) = self.halfway_probe(j, k)?;
@@ -3098,7 +3100,7 @@ impl Run<'_> {
             let (mut x, mut nrm, mut after, mut zero, mut at_corner) =
                 (x, nrm, after, zero, at_corner);
             // A point outside the last probe's disk reads something new, however near.
-            let stall = last.is_some_and(|l| {
+            let stall = last.is_some_and(|(l, last_reading)| {
                 let d = (l - x).norm();
                 d <= self.tol.point
                     && (d <= last_reading + self.tol.zero || !self.rule(Rule::StallOutsideDisk))
@@ -3141,7 +3143,6 @@ impl Run<'_> {
             } else {
                 stalls = 0;
             }
-            last = Some(x);
             if self.debug {
                 eprintln!("walk: {step} at j=#{j}, k=#{k}");
             }
@@ -3149,7 +3150,7 @@ impl Run<'_> {
                 Some(off) => self.probe_off_line(x, nrm, off, after)?,
                 None => self.probe_at_zero(x, nrm, after, zero, at_corner)?,
             };
-            last_reading = self.probes.last().map_or(0.0, |p| p.reading);
+            last = Some((x, self.last_probe_reading()));
         }
         Err(ProbingError::BudgetExceeded {
             budget: self.budget,
