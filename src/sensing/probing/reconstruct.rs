@@ -269,6 +269,7 @@ pub fn reconstruct_traced(
             BitsHash,
         ),
         rereads: 0,
+        last_read: 0.0,
         asked: arrayvec::ArrayVec::new(),
         last_confirmed: 0,
         #[cfg(test)]
@@ -987,6 +988,9 @@ struct Run<'o> {
     read_before: std::collections::HashMap<(u64, u64), f64, BitsHash>,
     /// Readings answered from `read_before` since the last real probe.
     rereads: usize,
+    /// The reading [`Run::read`] returned last, probed or reread: after a reread the last
+    /// probe taken is another point's.
+    last_read: f64,
     /// The last few points asked for, probed or reread, latest last (Phase 1 skips them).
     asked: arrayvec::ArrayVec<Point, 4>,
     /// How many probes had been taken when a line was last confirmed (`NO_PROGRESS`).
@@ -1044,11 +1048,6 @@ impl Run<'_> {
             let _ = rule;
             true
         }
-    }
-
-    /// The reading of the last probe taken (0 before any).
-    fn last_probe_reading(&self) -> f64 {
-        self.probes.last().map_or(0.0, |p| p.reading)
     }
 
     fn bad(&self, what: impl Into<String>) -> ProbingError {
@@ -1112,6 +1111,7 @@ impl Run<'_> {
                 // where it asks only for points it knows, round after round, it repeats
                 // itself and cannot end.
                 let f = *o.get();
+                self.last_read = f;
                 self.rereads += 1;
                 if self.debug {
                     eprintln!("reread at ({:.12}, {:.12}) -> {f:e}", x.x, x.y);
@@ -1136,6 +1136,7 @@ impl Run<'_> {
         let index = self.probes.len();
         let f = self.oracle.probe(x);
         slot.insert(f);
+        self.last_read = f;
         if self.debug {
             eprintln!(
                 "probe {index} at ({:.12}, {:.12}) nrm {nrm:?} -> {f:e}",
@@ -3072,7 +3073,7 @@ impl Run<'_> {
                             eprintln!("probe past k at ({:.12}, {:.12})", y.x, y.y);
                         }
                         self.probe_off_line(y, u, off, k)?;
-                        last = Some((y, self.last_probe_reading()));
+                        last = Some((y, self.last_read));
                         continue;
                     }
                     let (x, u, stand) = self.halfway_probe(j, k)?;
@@ -3150,7 +3151,7 @@ impl Run<'_> {
                 Some(off) => self.probe_off_line(x, nrm, off, after)?,
                 None => self.probe_at_zero(x, nrm, after, zero, at_corner)?,
             };
-            last = Some((x, self.last_probe_reading()));
+            last = Some((x, self.last_read));
         }
         Err(ProbingError::BudgetExceeded {
             budget: self.budget,
