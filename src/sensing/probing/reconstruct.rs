@@ -924,6 +924,30 @@ pub(super) enum Rule {
 }
 
 #[cfg(test)]
+impl Rule {
+    /// Every rule, in the order declared above (a rule added there goes here too).
+    pub(super) const ALL: [Rule; 17] = [
+        Rule::CaseCHalfway,
+        Rule::ComeRound,
+        Rule::RefitUnion,
+        Rule::CrowdsVertex,
+        Rule::MergeFit,
+        Rule::TinyDiskGivesWay,
+        Rule::InsideSlack,
+        Rule::TangentPointPastEnd,
+        Rule::RoughLineBeyond,
+        Rule::RoughSingleLineBeyond,
+        Rule::OneLineTwice,
+        Rule::RoughGivesWay,
+        Rule::StrayThrough,
+        Rule::NoProgress,
+        Rule::Refit,
+        Rule::RefitChecked,
+        Rule::StallOutsideDisk,
+    ];
+}
+
+#[cfg(test)]
 thread_local! {
     /// The rules switched off for runs started on this thread, a bit per [`Rule`] (tests only).
     pub(super) static RULES_OFF: std::cell::Cell<u32> = const { std::cell::Cell::new(0) };

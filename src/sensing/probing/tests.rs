@@ -84,15 +84,17 @@ fn check_case(vs: &[(f64, f64)], centre: (f64, f64), radius: f64, start: f64) {
 
 fn check_one(poly: &Polygon, disk: Disk, start: f64) -> Result<Reconstruction, String> {
     let r = check_answer(poly, disk, start)?;
-    let k = acute_angles(poly.vertices());
-    if r.count() as f64 > probe_bound(poly.len(), k) {
-        return Err(format!(
-            "{} probes > bound {}",
-            r.count(),
-            probe_bound(poly.len(), k)
-        ));
-    }
+    within_bound(poly, &r)?;
     Ok(r)
+}
+
+/// Whether the run took at most 3.5n + k + 2 probes for the true polygon's n and k.
+fn within_bound(poly: &Polygon, r: &Reconstruction) -> Result<(), String> {
+    let bound = probe_bound(poly.len(), acute_angles(poly.vertices()));
+    if r.count() as f64 > bound {
+        return Err(format!("{} probes > bound {bound}", r.count()));
+    }
+    Ok(())
 }
 
 /// [`check_one`] without the bound: the run answers within 4n + 20 probes (`PROBE_BUDGET=m`:
@@ -748,6 +750,16 @@ fn needs_rule(rule: Rule, bound: bool, cases: &[(usize, usize)]) {
     }
 }
 
+/// `Rule::ALL` holds the rules in declaration order, none twice, and each has its bit in the
+/// `u32` of `RULES_OFF`.
+#[test]
+fn every_rule_is_listed_once_and_has_a_bit() {
+    for (i, r) in Rule::ALL.iter().enumerate() {
+        assert_eq!(*r as usize, i, "{r:?}");
+    }
+    assert!(Rule::ALL.len() <= 32);
+}
+
 /// Runs of the noise test's sequence ([`NoisyCase`]) that need `rule`: each answers with it
 /// and ends in a typed error without it.
 fn needs_rule_noisy(rule: Rule, runs: &[usize]) {
@@ -763,20 +775,21 @@ fn needs_rule_noisy(rule: Rule, runs: &[usize]) {
 }
 
 /// The trials of [`ten_thousand_random_polygons`] that need a rule (`PROBE_RULE=name`, as in
-/// [`Rule`]; `PROBE_TRIALS=n`, 10 000 by default; `PROBE_NOISY=n` for the first n runs of the
-/// noise test instead, answering with the rule and not without it or the other way round): those that pass [`check_one`] (or only
+/// [`Rule`]; `PROBE_TRIALS=n`, 10 000 by default): those that pass [`check_one`] (or only
 /// [`check_answer`], marked "over the bound") with it and fail the same check without it, and
-/// how they fail; and those that answer (within their budgets) only without it. For choosing
-/// the trials of a rule's test, and for judging the rule.
+/// how they fail; and those that answer (within their budgets) only without it. With
+/// `PROBE_NOISY=n`, the first n runs of the noise test instead, that answer with the rule and
+/// not without it, or the other way round. For choosing the trials of a rule's test, and for
+/// judging the rule.
 #[test]
 #[ignore = "a tool: lists the trials that need the rule named by PROBE_RULE"]
 fn trials_that_need_a_rule() {
     let name = std::env::var("PROBE_RULE").expect("PROBE_RULE=name of a Rule");
-    let rule = ALL_RULES
+    let rule = Rule::ALL
         .iter()
         .copied()
         .find(|r| format!("{r:?}") == name)
-        .unwrap_or_else(|| panic!("no rule {name}; the rules are {ALL_RULES:?}"));
+        .unwrap_or_else(|| panic!("no rule {name}; the rules are {:?}", Rule::ALL));
     if let Some(runs) = std::env::var("PROBE_NOISY")
         .ok()
         .and_then(|v| v.parse::<usize>().ok())
@@ -810,13 +823,9 @@ fn trials_that_need_a_rule() {
     let (mut found, mut hurt) = (0, 0);
     for t in 0..trials {
         let (fam, poly, disk, start) = random_case(&mut rng, t);
-        let bound = match (
-            check_one(&poly, disk, start),
-            check_answer(&poly, disk, start),
-        ) {
-            (Ok(_), _) => true,
-            (Err(_), Ok(_)) => false,
-            (Err(e), Err(_)) => {
+        let bound = match check_answer(&poly, disk, start) {
+            Ok(r) => within_bound(&poly, &r).is_ok(),
+            Err(e) => {
                 let _off = RuleOff::new(rule);
                 if check_answer(&poly, disk, start).is_ok() {
                     hurt += 1;
@@ -847,26 +856,6 @@ fn trials_that_need_a_rule() {
     }
     eprintln!("{found} of {trials} trials need {rule:?}; {hurt} answer only without it");
 }
-
-const ALL_RULES: [Rule; 17] = [
-    Rule::CaseCHalfway,
-    Rule::ComeRound,
-    Rule::RefitUnion,
-    Rule::CrowdsVertex,
-    Rule::MergeFit,
-    Rule::TinyDiskGivesWay,
-    Rule::InsideSlack,
-    Rule::TangentPointPastEnd,
-    Rule::RoughLineBeyond,
-    Rule::RoughSingleLineBeyond,
-    Rule::OneLineTwice,
-    Rule::RoughGivesWay,
-    Rule::StrayThrough,
-    Rule::NoProgress,
-    Rule::Refit,
-    Rule::RefitChecked,
-    Rule::StallOutsideDisk,
-];
 
 /// Trials 8881 (near-flat, n = 12) and 26637 (short edges, n = 23) walk round a loop of points
 /// they have already probed, while the ring only gains copies of their disks. A point probed
